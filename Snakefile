@@ -1,0 +1,18 @@
+# quietstance: rebuilds every figure and table of Masani et al. 2014 and of
+# Lee, Zhang & Hogan from code and config alone. See README.md.
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/lee2021_scalar.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        LEE2021_SCALAR_OUTPUTS,

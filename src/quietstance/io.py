@@ -1,0 +1,86 @@
+"""File output for the workflow scripts: atomic writes, reproducible figures, logging.
+
+Nothing here does science; it exists so that every script writes its outputs the same
+way: to a temporary file beside the target, renamed into place only once complete, so
+that an interrupted job never leaves a half-written table or figure behind.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+import os
+import sys
+import tempfile
+from collections.abc import Iterator
+from pathlib import Path
+from typing import IO, Any
+
+import pandas as pd
+
+__all__ = ["atomic_path", "save_figure", "setup_logging", "write_table"]
+
+
+@contextlib.contextmanager
+def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
+    """Yield a temporary path beside ``path``; on success rename it onto ``path``.
+
+    On an exception the temporary file is removed and ``path`` is left untouched.
+    """
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=target.suffix,
+                                    dir=target.parent)
+    os.close(fd)
+    tmp = Path(tmp_name)
+    try:
+        yield tmp
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp creates 0600; give the usual mode
+        os.replace(tmp, target)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
+def write_table(table: pd.DataFrame, path: str | os.PathLike[str]) -> None:
+    """Write a tidy table as CSV atomically (no index, full float precision)."""
+    with atomic_path(path) as tmp:
+        table.to_csv(tmp, index=False, lineterminator="\n")
+
+
+def save_figure(fig: Any, paths: list[str] | tuple[str, ...], dpi: int = 200) -> None:
+    """Save a Matplotlib figure to each path (format from the suffix), atomically.
+
+    PDF metadata carries no creation date, so the same figure gives the same bytes.
+    """
+    for path in paths:
+        suffix = Path(path).suffix.lower().lstrip(".")
+        metadata = {"CreationDate": None} if suffix == "pdf" else None
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, format=suffix, dpi=dpi, metadata=metadata, bbox_inches="tight")
+
+
+def setup_logging(log_path: str | os.PathLike[str] | None) -> logging.Logger:
+    """Send stderr and the ``quietstance`` loggers to ``log_path`` (a Snakemake log).
+
+    Returns the logger that the calling script should use.
+    """
+    handlers: list[logging.Handler]
+    stream: IO[str]
+    if log_path:
+        Path(log_path).parent.mkdir(parents=True, exist_ok=True)
+        stream = open(log_path, "w", buffering=1)  # noqa: SIM115 - lives as long as the job
+        sys.stderr = stream
+    else:
+        stream = sys.stderr
+    handlers = [logging.StreamHandler(stream)]
+    logging.basicConfig(
+        level=logging.INFO,
+        format="%(asctime)s %(levelname)s %(name)s: %(message)s",
+        handlers=handlers,
+        force=True,
+    )
+    logging.captureWarnings(True)
+    return logging.getLogger("quietstance.workflow")

@@ -1,0 +1,307 @@
+"""Monte Carlo comparisons of system-identification estimators on the scalar system.
+
+The two numerical experiments of Lee, Zhang & Hogan, "Numerical Simulation: Scalar
+Dynamic System":
+
+* :func:`scalar_method_comparison` -- OLS against CR(m) over a grid of ``a`` and of
+  noise ratios sigma_r = sigma_v / sigma_w (their Fig. 1);
+* :func:`cr_hyperparameter_study` -- |a_CR(m) - a| as m varies at fixed n_T (Fig. 2A)
+  and as n_T varies at fixed m (Fig. 2B).
+
+Both return tidy per-iteration tables; :func:`summarise` reduces them to mean and
+standard deviation per condition. Memory is bounded by ``chunk_iterations``: only that
+many Monte Carlo iterations are held at once, and because every iteration draws from
+its own generator (:func:`quietstance.rng.make_rng`) the result does not depend on it.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Sequence
+
+import numpy as np
+import pandas as pd
+
+from .estimators import (
+    scalar_autocorrelation,
+    scalar_cr_estimate,
+    scalar_ols_estimate,
+    scalar_ols_expected,
+)
+from .rng import make_rng
+from .stochastic import ScalarNoise, draw_scalar_noise, scalar_response
+
+__all__ = [
+    "cr_hyperparameter_study",
+    "scalar_method_comparison",
+    "summarise",
+]
+
+log = logging.getLogger(__name__)
+
+
+def _check_common(a_values: Sequence[float], n_samples: int, iterations: int, max_m: int):
+    a = np.asarray(a_values, dtype=float)
+    if a.ndim != 1 or a.size == 0:
+        raise ValueError("a_values must be a non-empty list of numbers")
+    if np.any(np.abs(a) >= 1.0):
+        raise ValueError(f"every a must satisfy |a| < 1 (a stable system); got {a.tolist()}")
+    if iterations < 1:
+        raise ValueError(f"iterations must be >= 1; got {iterations}")
+    if n_samples < max_m + 3:
+        raise ValueError(
+            f"n_samples = {n_samples} is too short for CR({max_m}), which needs lags up to "
+            f"{max_m + 1}"
+        )
+    return a
+
+
+def _chunks(iterations: int, chunk_iterations: int):
+    size = max(1, int(chunk_iterations))
+    for start in range(0, iterations, size):
+        yield range(start, min(iterations, start + size))
+
+
+def _progress(label: str, done: int, total: int, started: float) -> None:
+    elapsed = time.perf_counter() - started
+    log.info("%s: %d/%d iterations (%.0f%%) in %.1f s", label, done, total,
+             100.0 * done / total, elapsed)
+
+
+def scalar_method_comparison(
+    a_values: Sequence[float],
+    sigma_r_values: Sequence[float],
+    *,
+    n_trials: int,
+    n_samples: int,
+    iterations: int,
+    m_values: Sequence[int],
+    seed: int,
+    sigma_w: float = 1.0,
+    g: float = 1.0,
+    h: float = 1.0,
+    chunk_iterations: int = 5,
+    experiment: str = "lee2021_scalar_fig1",
+) -> pd.DataFrame:
+    """OLS and CR(m) estimates of the scalar a for every a, sigma_r and iteration.
+
+    Simulates Eq. (14) of Lee et al. with sigma_v = sigma_r * sigma_w, ``n_trials``
+    stationary trials of ``n_samples`` samples per estimate, and estimates a by OLS
+    (Eq. 21) and by CR(m) (Eq. 9) for each m, with autocorrelations averaged over the
+    trials. Each (a, sigma_r) condition has its own independent draws.
+
+    Returns
+    -------
+    DataFrame
+        One row per (method, a, sigma_r, iteration) with columns ``method``
+        (``OLS`` or ``CR(m)``), ``m`` (empty for OLS), ``a``, ``sigma_r``,
+        ``sigma_w``, ``sigma_v``, ``n_trials``, ``n_samples``, ``iteration``,
+        ``a_hat`` and ``error`` (= a_hat - a).
+    """
+    m_list = [int(m) for m in m_values]
+    if not m_list or min(m_list) < 1:
+        raise ValueError(f"m_values must be a non-empty list of integers >= 1; got {m_values}")
+    a = _check_common(a_values, n_samples, iterations, max(m_list))
+    sr = np.asarray(sigma_r_values, dtype=float)
+    if sr.ndim != 1 or sr.size == 0 or np.any(sr < 0):
+        raise ValueError(f"sigma_r_values must be non-negative numbers; got {sigma_r_values}")
+    if sigma_w <= 0:
+        raise ValueError(f"sigma_w must be > 0; got {sigma_w}")
+
+    # batch axes: (iteration, sigma_r, a)
+    a_grid = a[None, None, :]
+    sv_grid = (sr * sigma_w)[None, :, None]
+    max_lag = max(m_list) + 1
+    estimates: dict[str, list[np.ndarray]] = {"OLS": []}
+    for m in m_list:
+        estimates[f"CR({m})"] = []
+    started = time.perf_counter()
+    for chunk in _chunks(iterations, chunk_iterations):
+        noises = [
+            draw_scalar_noise(make_rng(seed, experiment, i), (sr.size, a.size), n_trials, n_samples)
+            for i in chunk
+        ]
+        noise = ScalarNoise(
+            initial=np.stack([n.initial for n in noises]),
+            process=np.stack([n.process for n in noises]),
+            measurement=np.stack([n.measurement for n in noises]),
+        )
+        del noises
+        sim = scalar_response(a_grid, noise, g=g, h=h, sigma_w=sigma_w, sigma_v=sv_grid)
+        del noise
+        estimates["OLS"].append(scalar_ols_estimate(sim.z))
+        r = scalar_autocorrelation(sim.z, max_lag)
+        for m in m_list:
+            estimates[f"CR({m})"].append(scalar_cr_estimate(r, m, h))
+        _progress(experiment, chunk.stop, iterations, started)
+
+    it_idx, sr_idx, a_idx = np.meshgrid(
+        np.arange(iterations), np.arange(sr.size), np.arange(a.size), indexing="ij"
+    )
+    frames = []
+    for method, parts in estimates.items():
+        a_hat = np.concatenate(parts, axis=0)
+        frames.append(
+            pd.DataFrame(
+                {
+                    "method": method,
+                    "m": pd.array([None if method == "OLS" else int(method[3:-1])] * a_hat.size,
+                                  dtype="Int64"),
+                    "a": a[a_idx].ravel(),
+                    "sigma_r": sr[sr_idx].ravel(),
+                    "sigma_w": float(sigma_w),
+                    "sigma_v": (sr * sigma_w)[sr_idx].ravel(),
+                    "n_trials": int(n_trials),
+                    "n_samples": int(n_samples),
+                    "iteration": it_idx.ravel(),
+                    "a_hat": a_hat.ravel(),
+                }
+            )
+        )
+    out = pd.concat(frames, ignore_index=True)
+    out["error"] = out["a_hat"] - out["a"]
+    return out.sort_values(["method", "sigma_r", "a", "iteration"], kind="stable",
+                           ignore_index=True)
+
+
+def cr_hyperparameter_study(
+    a_values: Sequence[float],
+    *,
+    m_values: Sequence[int],
+    n_trials_fixed: int,
+    n_trials_values: Sequence[int],
+    m_fixed: int,
+    n_samples: int,
+    iterations: int,
+    seed: int,
+    sigma_w: float = 1.0,
+    sigma_v: float = 1.0,
+    g: float = 1.0,
+    h: float = 1.0,
+    chunk_iterations: int = 5,
+    experiment: str = "lee2021_scalar_fig2",
+) -> pd.DataFrame:
+    """|a_CR(m) - a| as m and n_T vary (Lee et al., Fig. 2).
+
+    Panel ``A``: ``n_trials_fixed`` trials, every m in ``m_values``, all m computed from
+    the same trials (so that the comparison across m is paired). Panel ``B``: m =
+    ``m_fixed``, every n_T in ``n_trials_values``; per iteration ``max(n_trials_values)``
+    trials are simulated and the estimate for n_T uses the first n_T of them (nested, so
+    the comparison across n_T is paired too). The panels draw independently.
+
+    Returns
+    -------
+    DataFrame
+        One row per (panel, m, n_trials, a, iteration) with columns ``panel``, ``m``,
+        ``n_trials``, ``a``, ``sigma_w``, ``sigma_v``, ``n_samples``, ``iteration``,
+        ``a_hat``, ``error`` and ``abs_error``.
+    """
+    m_list = [int(m) for m in m_values]
+    nt_list = [int(n) for n in n_trials_values]
+    if not m_list or min(m_list) < 1 or int(m_fixed) < 1:
+        raise ValueError("every m must be an integer >= 1")
+    if not nt_list or min(nt_list) < 1 or int(n_trials_fixed) < 1:
+        raise ValueError("every n_trials must be an integer >= 1")
+    a = _check_common(a_values, n_samples, iterations, max(max(m_list), int(m_fixed)))
+    rows: list[pd.DataFrame] = []
+    started = time.perf_counter()
+
+    def frame(panel: str, m: int, nt: int, a_hat: np.ndarray) -> pd.DataFrame:
+        # a_hat: (iterations, n_a)
+        it_idx, a_idx = np.meshgrid(np.arange(iterations), np.arange(a.size), indexing="ij")
+        return pd.DataFrame(
+            {
+                "panel": panel,
+                "m": m,
+                "n_trials": nt,
+                "a": a[a_idx].ravel(),
+                "sigma_w": float(sigma_w),
+                "sigma_v": float(sigma_v),
+                "n_samples": int(n_samples),
+                "iteration": it_idx.ravel(),
+                "a_hat": a_hat.ravel(),
+            }
+        )
+
+    # Panel A: m varied at n_T = n_trials_fixed.
+    max_lag = max(m_list) + 1
+    parts_a: dict[int, list[np.ndarray]] = {m: [] for m in m_list}
+    for chunk in _chunks(iterations, chunk_iterations):
+        z = np.stack([
+            scalar_response(a, draw_scalar_noise(make_rng(seed, experiment, "A", i), (a.size,),
+                                                  n_trials_fixed, n_samples),
+                            g=g, h=h, sigma_w=sigma_w, sigma_v=sigma_v).z
+            for i in chunk
+        ])
+        r = scalar_autocorrelation(z, max_lag)
+        for m in m_list:
+            parts_a[m].append(scalar_cr_estimate(r, m, h))
+        _progress(f"{experiment} panel A", chunk.stop, iterations, started)
+    for m in m_list:
+        rows.append(frame("A", m, int(n_trials_fixed), np.concatenate(parts_a[m])))
+
+    # Panel B: n_T varied at m = m_fixed, nested trials.
+    n_max = max(nt_list)
+    parts_b: dict[int, list[np.ndarray]] = {nt: [] for nt in nt_list}
+    started = time.perf_counter()
+    for chunk in _chunks(iterations, chunk_iterations):
+        z = np.stack([
+            scalar_response(a, draw_scalar_noise(make_rng(seed, experiment, "B", i), (a.size,),
+                                                  n_max, n_samples),
+                            g=g, h=h, sigma_w=sigma_w, sigma_v=sigma_v).z
+            for i in chunk
+        ])
+        # per-trial autocorrelations: (iter, n_a, n_max, lags)
+        r_trial = scalar_autocorrelation(z[..., None, :], int(m_fixed) + 1)
+        r_cum = np.cumsum(r_trial, axis=-2) / np.arange(1, n_max + 1)[:, None]
+        for nt in nt_list:
+            parts_b[nt].append(scalar_cr_estimate(r_cum[..., nt - 1, :], int(m_fixed), h))
+        _progress(f"{experiment} panel B", chunk.stop, iterations, started)
+    for nt in nt_list:
+        rows.append(frame("B", int(m_fixed), nt, np.concatenate(parts_b[nt])))
+
+    out = pd.concat(rows, ignore_index=True)
+    out["error"] = out["a_hat"] - out["a"]
+    out["abs_error"] = out["error"].abs()
+    return out
+
+
+def summarise(
+    estimates: pd.DataFrame, by: Sequence[str], value: str
+) -> pd.DataFrame:
+    """Mean, standard deviation (ddof = 1), variance and count of ``value`` per group.
+
+    Returns one row per group with columns ``by`` + ``mean_<value>``, ``sd_<value>``,
+    ``var_<value>`` and ``n_iterations``, groups in sorted order.
+    """
+    missing = [c for c in [*by, value] if c not in estimates.columns]
+    if missing:
+        raise KeyError(f"estimates table lacks columns {missing}")
+    grouped = estimates.groupby(list(by), sort=True, dropna=False)[value]
+    out = grouped.agg(["mean", "std", "var", "count"]).reset_index()
+    return out.rename(
+        columns={
+            "mean": f"mean_{value}",
+            "std": f"sd_{value}",
+            "var": f"var_{value}",
+            "count": "n_iterations",
+        }
+    )
+
+
+def summarise_method_comparison(
+    estimates: pd.DataFrame, g: float = 1.0, h: float = 1.0
+) -> pd.DataFrame:
+    """Fig. 1 summary: mean and sd of a_hat - a per method, sigma_r and a.
+
+    Adds ``eq17_error``: the large-sample OLS error predicted by Eq. (17),
+    a / (1 + (1 - a^2) sigma_v^2 / (h^2 g^2 sigma_w^2)) - a, for every row (it is the
+    OLS expectation; CR's is 0, Eq. 18).
+    """
+    out = summarise(estimates, ["method", "m", "sigma_r", "sigma_w", "sigma_v", "a"], "error")
+    out["eq17_error"] = scalar_ols_expected(out["a"], out["sigma_w"], out["sigma_v"], g, h) - out["a"]
+    return out
+
+
+__all__ += ["summarise_method_comparison"]

@@ -1,0 +1,35 @@
+"""Seeding: every random draw comes from the study's seed and the draw's identity.
+
+A generator is built from ``SeedSequence(seed, spawn_key=key)`` where ``key`` names what
+is drawn (an experiment and a Monte Carlo iteration, say), never the job or chunk that
+happens to draw it. Results therefore do not depend on ``-j``, on chunking, or on the
+order in which jobs run.
+"""
+
+from __future__ import annotations
+
+import zlib
+
+import numpy as np
+
+__all__ = ["make_rng", "stable_key"]
+
+
+def stable_key(name: str) -> int:
+    """A stable 32-bit integer for a name (CRC-32 of its UTF-8 bytes).
+
+    Python's ``hash`` of a string changes between processes; this does not.
+    """
+    return zlib.crc32(name.encode("utf-8"))
+
+
+def make_rng(seed: int, *key: int | str) -> np.random.Generator:
+    """A PCG64 generator for ``seed`` and the identity ``key`` of the draw.
+
+    String parts of ``key`` are mapped by :func:`stable_key`; integers are used as given
+    (they must be non-negative).
+    """
+    spawn_key = tuple(stable_key(k) if isinstance(k, str) else int(k) for k in key)
+    if any(k < 0 for k in spawn_key):
+        raise ValueError(f"spawn key parts must be non-negative; got {key}")
+    return np.random.Generator(np.random.PCG64(np.random.SeedSequence(int(seed), spawn_key=spawn_key)))
