@@ -60,15 +60,27 @@ def lee2021_fig1(summary: pd.DataFrame, clip_quantile: float = 0.9) -> Figure:
         panel = summary[summary["sigma_r"] == sr]
         extent = (panel["mean_error"].abs() + panel["sd_error"].fillna(0)).to_numpy()
         ols_extent = extent[(panel["method"] == "OLS").to_numpy()]
-        ylim = 1.15 * max(float(np.quantile(extent, clip_quantile)),
-                          float(ols_extent.max()) if ols_extent.size else 0.0, 1e-3)
+        ylim = 1.15 * max(
+            float(np.quantile(extent, clip_quantile)),
+            float(ols_extent.max()) if ols_extent.size else 0.0,
+            1e-3,
+        )
         off_scale: list[str] = []
         for j, method in enumerate(methods):
             rows = panel[panel["method"] == method].sort_values("a")
             style = METHOD_STYLE.get(method, {"color": _FALLBACK_COLORS[j % 6], "marker": "D"})
             x = rows["a"].to_numpy() + (j - (len(methods) - 1) / 2) * dodge
-            ax.errorbar(x, rows["mean_error"], yerr=rows["sd_error"], fmt=style["marker"],
-                        color=style["color"], ms=3.5, lw=1.0, capsize=1.5, label=method)
+            ax.errorbar(
+                x,
+                rows["mean_error"],
+                yerr=rows["sd_error"],
+                fmt=style["marker"],
+                color=style["color"],
+                ms=3.5,
+                lw=1.0,
+                capsize=1.5,
+                label=method,
+            )
             for _, r in rows.iterrows():
                 if abs(r["mean_error"]) + r["sd_error"] > ylim:
                     off_scale.append(
@@ -76,24 +88,34 @@ def lee2021_fig1(summary: pd.DataFrame, clip_quantile: float = 0.9) -> Figure:
                     )
         ols = panel[panel["method"] == "OLS"].sort_values("a")
         if not ols.empty:
-            ax.plot(ols["a"], ols["eq17_error"], "--", color=METHOD_STYLE["OLS"]["color"],
-                    lw=0.8, label="OLS expected, Eq. (17)")
+            ax.plot(
+                ols["a"],
+                ols["eq17_error"],
+                "--",
+                color=METHOD_STYLE["OLS"]["color"],
+                lw=0.8,
+                label="OLS expected, Eq. (17)",
+            )
         ax.axhline(0.0, color="0.3", lw=0.6)
         ax.set_ylim(-ylim, ylim)
         ax.set_title(rf"$\sigma_r = \sigma_v/\sigma_w = {_fraction_label(sr)}$", fontsize=10)
         ax.set_xlabel("true $a$ (dimensionless)")
         if off_scale:
-            ax.text(0.0, -0.2, "off scale (mean ± SD):\n" + "\n".join(off_scale[:4]),
-                    transform=ax.transAxes, fontsize=6, va="top", color="0.25")
+            ax.text(
+                0.0,
+                -0.2,
+                "off scale (mean ± SD):\n" + "\n".join(off_scale[:4]),
+                transform=ax.transAxes,
+                fontsize=6,
+                va="top",
+                color="0.25",
+            )
         ax.grid(alpha=0.25, lw=0.5)
     axes[0, 0].set_ylabel(r"estimate error $\hat a - a$")
     n_it = int(summary["n_iterations"].max())
     handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=8,
-               frameon=False)
-    fig.suptitle(
-        f"Scalar system: OLS vs CR(m), mean ± SD over {n_it} iterations", fontsize=11
-    )
+    fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=8, frameon=False)
+    fig.suptitle(f"Scalar system: OLS vs CR(m), mean ± SD over {n_it} iterations", fontsize=11)
     fig.tight_layout(rect=(0, 0.05, 1, 1))
     return fig
 
@@ -115,10 +137,18 @@ def lee2021_fig2(summary: pd.DataFrame) -> Figure:
             rows = data[data[vary] == level].sort_values("a")
             color = cmap(i / max(1, len(levels) - 1) * 0.9)
             for row, stat in enumerate(["mean_abs_error", "sd_abs_error"]):
-                axes[row, col].plot(rows["a"], rows[stat], "-o", ms=2.5, lw=1.0, color=color,
-                                    label=f"{vary_tex} = {int(level)}")
-        axes[0, col].set_title(f"{panel}: {vary_tex} varied, {fixed_tex} = {fixed_value}",
-                               fontsize=10, loc="left")
+                axes[row, col].plot(
+                    rows["a"],
+                    rows[stat],
+                    "-o",
+                    ms=2.5,
+                    lw=1.0,
+                    color=color,
+                    label=f"{vary_tex} = {int(level)}",
+                )
+        axes[0, col].set_title(
+            f"{panel}: {vary_tex} varied, {fixed_tex} = {fixed_value}", fontsize=10, loc="left"
+        )
         for row in range(2):
             axes[row, col].set_yscale("log")
             axes[row, col].grid(alpha=0.25, lw=0.5, which="both")

@@ -65,8 +65,9 @@ def _chunks(iterations: int, chunk_iterations: int):
 
 def _progress(label: str, done: int, total: int, started: float) -> None:
     elapsed = time.perf_counter() - started
-    log.info("%s: %d/%d iterations (%.0f%%) in %.1f s", label, done, total,
-             100.0 * done / total, elapsed)
+    log.info(
+        "%s: %d/%d iterations (%.0f%%) in %.1f s", label, done, total, 100.0 * done / total, elapsed
+    )
 
 
 def scalar_method_comparison(
@@ -146,8 +147,9 @@ def scalar_method_comparison(
             pd.DataFrame(
                 {
                     "method": method,
-                    "m": pd.array([None if method == "OLS" else int(method[3:-1])] * a_hat.size,
-                                  dtype="Int64"),
+                    "m": pd.array(
+                        [None if method == "OLS" else int(method[3:-1])] * a_hat.size, dtype="Int64"
+                    ),
                     "a": a[a_idx].ravel(),
                     "sigma_r": sr[sr_idx].ravel(),
                     "sigma_w": float(sigma_w),
@@ -161,8 +163,9 @@ def scalar_method_comparison(
         )
     out = pd.concat(frames, ignore_index=True)
     out["error"] = out["a_hat"] - out["a"]
-    return out.sort_values(["method", "sigma_r", "a", "iteration"], kind="stable",
-                           ignore_index=True)
+    return out.sort_values(
+        ["method", "sigma_r", "a", "iteration"], kind="stable", ignore_index=True
+    )
 
 
 def cr_hyperparameter_study(
@@ -228,12 +231,21 @@ def cr_hyperparameter_study(
     max_lag = max(m_list) + 1
     parts_a: dict[int, list[np.ndarray]] = {m: [] for m in m_list}
     for chunk in _chunks(iterations, chunk_iterations):
-        z = np.stack([
-            scalar_response(a, draw_scalar_noise(make_rng(seed, experiment, "A", i), (a.size,),
-                                                  n_trials_fixed, n_samples),
-                            g=g, h=h, sigma_w=sigma_w, sigma_v=sigma_v).z
-            for i in chunk
-        ])
+        z = np.stack(
+            [
+                scalar_response(
+                    a,
+                    draw_scalar_noise(
+                        make_rng(seed, experiment, "A", i), (a.size,), n_trials_fixed, n_samples
+                    ),
+                    g=g,
+                    h=h,
+                    sigma_w=sigma_w,
+                    sigma_v=sigma_v,
+                ).z
+                for i in chunk
+            ]
+        )
         r = scalar_autocorrelation(z, max_lag)
         for m in m_list:
             parts_a[m].append(scalar_cr_estimate(r, m, h))
@@ -246,12 +258,21 @@ def cr_hyperparameter_study(
     parts_b: dict[int, list[np.ndarray]] = {nt: [] for nt in nt_list}
     started = time.perf_counter()
     for chunk in _chunks(iterations, chunk_iterations):
-        z = np.stack([
-            scalar_response(a, draw_scalar_noise(make_rng(seed, experiment, "B", i), (a.size,),
-                                                  n_max, n_samples),
-                            g=g, h=h, sigma_w=sigma_w, sigma_v=sigma_v).z
-            for i in chunk
-        ])
+        z = np.stack(
+            [
+                scalar_response(
+                    a,
+                    draw_scalar_noise(
+                        make_rng(seed, experiment, "B", i), (a.size,), n_max, n_samples
+                    ),
+                    g=g,
+                    h=h,
+                    sigma_w=sigma_w,
+                    sigma_v=sigma_v,
+                ).z
+                for i in chunk
+            ]
+        )
         # per-trial autocorrelations: (iter, n_a, n_max, lags)
         r_trial = scalar_autocorrelation(z[..., None, :], int(m_fixed) + 1)
         r_cum = np.cumsum(r_trial, axis=-2) / np.arange(1, n_max + 1)[:, None]
@@ -267,9 +288,7 @@ def cr_hyperparameter_study(
     return out
 
 
-def summarise(
-    estimates: pd.DataFrame, by: Sequence[str], value: str
-) -> pd.DataFrame:
+def summarise(estimates: pd.DataFrame, by: Sequence[str], value: str) -> pd.DataFrame:
     """Mean, standard deviation (ddof = 1), variance and count of ``value`` per group.
 
     Returns one row per group with columns ``by`` + ``mean_<value>``, ``sd_<value>``,
@@ -300,7 +319,9 @@ def summarise_method_comparison(
     OLS expectation; CR's is 0, Eq. 18).
     """
     out = summarise(estimates, ["method", "m", "sigma_r", "sigma_w", "sigma_v", "a"], "error")
-    out["eq17_error"] = scalar_ols_expected(out["a"], out["sigma_w"], out["sigma_v"], g, h) - out["a"]
+    out["eq17_error"] = (
+        scalar_ols_expected(out["a"], out["sigma_w"], out["sigma_v"], g, h) - out["a"]
+    )
     return out
 
 

@@ -32,4 +32,6 @@ def make_rng(seed: int, *key: int | str) -> np.random.Generator:
     spawn_key = tuple(stable_key(k) if isinstance(k, str) else int(k) for k in key)
     if any(k < 0 for k in spawn_key):
         raise ValueError(f"spawn key parts must be non-negative; got {key}")
-    return np.random.Generator(np.random.PCG64(np.random.SeedSequence(int(seed), spawn_key=spawn_key)))
+    return np.random.Generator(
+        np.random.PCG64(np.random.SeedSequence(int(seed), spawn_key=spawn_key))
+    )

@@ -65,8 +65,8 @@ def scalar_stationary_variance(a: ArrayLike, g: ArrayLike = 1.0, sigma_w: ArrayL
     a_arr = np.asarray(a, dtype=float)
     if np.any(np.abs(a_arr) >= 1.0):
         raise ValueError("the scalar system is stationary only for |a| < 1")
-    return np.asarray(g, dtype=float) ** 2 * np.asarray(sigma_w, dtype=float) ** 2 / (
-        1.0 - a_arr**2
+    return (
+        np.asarray(g, dtype=float) ** 2 * np.asarray(sigma_w, dtype=float) ** 2 / (1.0 - a_arr**2)
     )
 
 

@@ -15,7 +15,9 @@ def validate_config(cfg):
     try:
         validate(cfg, schema="../schemas/config.schema.yaml", set_default=False)
     except Exception as exc:
-        schema_path = os.path.join(workflow.basedir, "workflow/schemas/config.schema.yaml")
+        schema_path = os.path.join(
+            workflow.basedir, "workflow/schemas/config.schema.yaml"
+        )
         with open(schema_path) as fh:
             schema = yaml.safe_load(fh)
         errors = sorted(
@@ -32,11 +34,14 @@ def validate_config(cfg):
             + "\n".join(lines)
         ) from None
     scalar = cfg["lee2021"]["scalar"]
-    longest_lag = max(
-        max(scalar["fig1"]["m_values"]),
-        max(scalar["fig2"]["m_values"]),
-        scalar["fig2"]["m_fixed"],
-    ) + 1
+    longest_lag = (
+        max(
+            max(scalar["fig1"]["m_values"]),
+            max(scalar["fig2"]["m_values"]),
+            scalar["fig2"]["m_fixed"],
+        )
+        + 1
+    )
     if scalar["n_samples"] <= longest_lag + 1:
         raise WorkflowError(
             "Invalid configuration: config key 'lee2021.scalar.n_samples' is "
@@ -46,3 +51,18 @@ def validate_config(cfg):
 
 
 validate_config(config)
+
+
+LEE_SCALAR = config["lee2021"]["scalar"]
+
+
+def lee_scalar_common():
+    """The keys shared by both scalar experiments, as plain Python values."""
+    return {
+        "seed": int(LEE_SCALAR["seed"]),
+        "a_values": [float(a) for a in LEE_SCALAR["a_values"]],
+        "g": float(LEE_SCALAR["g"]),
+        "h": float(LEE_SCALAR["h"]),
+        "n_samples": int(LEE_SCALAR["n_samples"]),
+        "chunk_iterations": int(LEE_SCALAR["chunk_iterations"]),
+    }

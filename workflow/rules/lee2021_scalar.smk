@@ -1,7 +1,6 @@
 # Lee, Zhang & Hogan: the scalar system (Figs. 1 and 2).
 # simulate + estimate -> per-iteration table -> summary table -> figure.
 
-LEE_SCALAR = config["lee2021"]["scalar"]
 LEE_SCALAR_DIR = "results/lee2021/scalar"
 
 LEE2021_SCALAR_OUTPUTS = [
@@ -14,33 +13,21 @@ LEE2021_SCALAR_OUTPUTS = [
 ]
 
 
-def lee_scalar_common():
-    """The keys shared by both scalar experiments, as plain Python values."""
-    return {
-        "seed": int(LEE_SCALAR["seed"]),
-        "a_values": [float(a) for a in LEE_SCALAR["a_values"]],
-        "g": float(LEE_SCALAR["g"]),
-        "h": float(LEE_SCALAR["h"]),
-        "n_samples": int(LEE_SCALAR["n_samples"]),
-        "chunk_iterations": int(LEE_SCALAR["chunk_iterations"]),
-    }
-
-
 rule lee2021_scalar_fig1_simulate:
     output:
         estimates=f"{LEE_SCALAR_DIR}/tables/fig1_estimates.csv",
-    params:
-        common=lee_scalar_common(),
-        fig1=LEE_SCALAR["fig1"],
     log:
         "logs/lee2021/scalar/fig1_simulate.log",
     benchmark:
         "benchmarks/lee2021/scalar/fig1_simulate.tsv"
+    conda:
+        QUIETSTANCE_ENV
     threads: 1
     resources:
         mem_mb=1500,
-    conda:
-        QUIETSTANCE_ENV
+    params:
+        common=lee_scalar_common(),
+        fig1=LEE_SCALAR["fig1"],
     script:
         "../scripts/lee2021_scalar_fig1_simulate.py"
 
@@ -50,13 +37,13 @@ rule lee2021_scalar_fig1_summarise:
         estimates=rules.lee2021_scalar_fig1_simulate.output.estimates,
     output:
         summary=f"{LEE_SCALAR_DIR}/tables/fig1_error_summary.csv",
-    params:
-        g=float(LEE_SCALAR["g"]),
-        h=float(LEE_SCALAR["h"]),
     log:
         "logs/lee2021/scalar/fig1_summarise.log",
     conda:
         QUIETSTANCE_ENV
+    params:
+        g=float(LEE_SCALAR["g"]),
+        h=float(LEE_SCALAR["h"]),
     script:
         "../scripts/lee2021_scalar_fig1_summarise.py"
 
@@ -71,13 +58,13 @@ rule lee2021_scalar_fig1_plot:
             category="Lee et al.: scalar system",
         ),
         pdf=f"{LEE_SCALAR_DIR}/figures/fig1.pdf",
-    params:
-        dpi=int(LEE_SCALAR["plot"]["dpi"]),
-        clip_quantile=float(LEE_SCALAR["plot"]["fig1_clip_quantile"]),
     log:
         "logs/lee2021/scalar/fig1_plot.log",
     conda:
         QUIETSTANCE_ENV
+    params:
+        dpi=int(LEE_SCALAR["plot"]["dpi"]),
+        clip_quantile=float(LEE_SCALAR["plot"]["fig1_clip_quantile"]),
     script:
         "../scripts/lee2021_scalar_fig1_plot.py"
 
@@ -85,18 +72,18 @@ rule lee2021_scalar_fig1_plot:
 rule lee2021_scalar_fig2_simulate:
     output:
         estimates=f"{LEE_SCALAR_DIR}/tables/fig2_estimates.csv",
-    params:
-        common=lee_scalar_common(),
-        fig2=LEE_SCALAR["fig2"],
     log:
         "logs/lee2021/scalar/fig2_simulate.log",
     benchmark:
         "benchmarks/lee2021/scalar/fig2_simulate.tsv"
+    conda:
+        QUIETSTANCE_ENV
     threads: 1
     resources:
         mem_mb=1500,
-    conda:
-        QUIETSTANCE_ENV
+    params:
+        common=lee_scalar_common(),
+        fig2=LEE_SCALAR["fig2"],
     script:
         "../scripts/lee2021_scalar_fig2_simulate.py"
 
@@ -124,11 +111,11 @@ rule lee2021_scalar_fig2_plot:
             category="Lee et al.: scalar system",
         ),
         pdf=f"{LEE_SCALAR_DIR}/figures/fig2.pdf",
-    params:
-        dpi=int(LEE_SCALAR["plot"]["dpi"]),
     log:
         "logs/lee2021/scalar/fig2_plot.log",
     conda:
         QUIETSTANCE_ENV
+    params:
+        dpi=int(LEE_SCALAR["plot"]["dpi"]),
     script:
         "../scripts/lee2021_scalar_fig2_plot.py"

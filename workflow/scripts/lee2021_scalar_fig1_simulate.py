@@ -6,9 +6,14 @@ from quietstance.montecarlo import scalar_method_comparison
 log = setup_logging(snakemake.log[0])
 common = snakemake.params.common
 fig1 = snakemake.params.fig1
-log.info("Fig. 1: %d a values x %d sigma_r x %d iterations, n_T = %d, N = %d",
-         len(common["a_values"]), len(fig1["sigma_r"]), fig1["iterations"],
-         fig1["n_trials"], common["n_samples"])
+log.info(
+    "Fig. 1: %d a values x %d sigma_r x %d iterations, n_T = %d, N = %d",
+    len(common["a_values"]),
+    len(fig1["sigma_r"]),
+    fig1["iterations"],
+    fig1["n_trials"],
+    common["n_samples"],
+)
 estimates = scalar_method_comparison(
     common["a_values"],
     fig1["sigma_r"],

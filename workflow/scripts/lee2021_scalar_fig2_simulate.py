@@ -6,9 +6,14 @@ from quietstance.montecarlo import cr_hyperparameter_study
 log = setup_logging(snakemake.log[0])
 common = snakemake.params.common
 fig2 = snakemake.params.fig2
-log.info("Fig. 2: m in %s at n_T = %d; n_T in %s at m = %d; %d iterations",
-         fig2["m_values"], fig2["n_trials_fixed"], fig2["n_trials_values"],
-         fig2["m_fixed"], fig2["iterations"])
+log.info(
+    "Fig. 2: m in %s at n_T = %d; n_T in %s at m = %d; %d iterations",
+    fig2["m_values"],
+    fig2["n_trials_fixed"],
+    fig2["n_trials_values"],
+    fig2["m_fixed"],
+    fig2["iterations"],
+)
 estimates = cr_hyperparameter_study(
     common["a_values"],
     m_values=[int(m) for m in fig2["m_values"]],

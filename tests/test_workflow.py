@@ -1,0 +1,220 @@
+"""The workflow end to end on the small config, in temporary directories.
+
+Each test runs the real Snakefile with ``-s <repo>/Snakefile -d <tmp>``: the working
+directory holds ``config/config.yaml`` (a copy of tests/data/small_config.yaml) and
+receives results/, logs/ and benchmarks/.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+REPO = Path(__file__).resolve().parents[1]
+SMALL = REPO / "tests" / "data" / "small_config.yaml"
+SCALAR = Path("results/lee2021/scalar")
+SCALAR_TABLES = [
+    "fig1_estimates.csv",
+    "fig1_error_summary.csv",
+    "fig2_estimates.csv",
+    "fig2_abs_error_summary.csv",
+]
+
+pytestmark = pytest.mark.workflow
+
+
+def snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
+    cmd = [
+        sys.executable,
+        "-m",
+        "snakemake",
+        "-s",
+        str(REPO / "Snakefile"),
+        "-d",
+        str(workdir),
+        *args,
+    ]
+    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=workdir)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"{' '.join(cmd)} failed:\n{proc.stdout}\n{proc.stderr}")
+    return proc
+
+
+def make_workdir(path: Path, config: dict | None = None) -> Path:
+    (path / "config").mkdir(parents=True, exist_ok=True)
+    if config is None:
+        shutil.copy(SMALL, path / "config" / "config.yaml")
+    else:
+        (path / "config" / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+    return path
+
+
+def small_config() -> dict:
+    return yaml.safe_load(SMALL.read_text())
+
+
+def planned_rules(proc: subprocess.CompletedProcess) -> set[str]:
+    text = proc.stdout + proc.stderr
+    return set(re.findall(r"^(?:local)?rule (\w+):", text, flags=re.MULTILINE))
+
+
+def table_hashes(workdir: Path) -> dict[str, str]:
+    return {
+        name: hashlib.sha256((workdir / SCALAR / "tables" / name).read_bytes()).hexdigest()
+        for name in SCALAR_TABLES
+    }
+
+
+@pytest.fixture(scope="module")
+def small_run(tmp_path_factory) -> Path:
+    workdir = make_workdir(tmp_path_factory.mktemp("j2"))
+    snakemake(workdir, "-j2")
+    return workdir
+
+
+def test_outputs_exist_and_are_sane(small_run):
+    for fig in ("fig1", "fig2"):
+        png = (small_run / SCALAR / "figures" / f"{fig}.png").read_bytes()
+        pdf = (small_run / SCALAR / "figures" / f"{fig}.pdf").read_bytes()
+        assert png.startswith(b"\x89PNG") and len(png) > 10_000
+        assert pdf.startswith(b"%PDF")
+    cfg = small_config()["lee2021"]["scalar"]
+    summary = pd.read_csv(small_run / SCALAR / "tables" / "fig1_error_summary.csv")
+    n_methods = 1 + len(cfg["fig1"]["m_values"])
+    assert len(summary) == n_methods * len(cfg["fig1"]["sigma_r"]) * len(cfg["a_values"])
+    assert (summary["n_iterations"] == cfg["fig1"]["iterations"]).all()
+    ols = summary[(summary["method"] == "OLS") & (summary["sigma_r"] == 1.0)].set_index("a")
+    cr = summary[(summary["method"] == "CR(4)") & (summary["sigma_r"] == 1.0)].set_index("a")
+    # Eq. (17): OLS shrinks a towards 0 under measurement noise; CR does not
+    assert ols.loc[0.8, "mean_error"] < -0.1 and ols.loc[-0.8, "mean_error"] > 0.1
+    assert abs(cr.loc[0.8, "mean_error"]) < abs(ols.loc[0.8, "mean_error"]) / 3
+    fig2 = pd.read_csv(small_run / SCALAR / "tables" / "fig2_abs_error_summary.csv")
+    assert set(fig2["panel"]) == {"A", "B"}
+    assert (fig2["mean_abs_error"] >= 0).all()
+    log = (small_run / "logs/lee2021/scalar/fig1_simulate.log").read_text()
+    assert re.search(r"\d+/\d+ iterations", log), "no progress in the simulation log"
+    for rule in ("fig1_simulate", "fig2_simulate"):
+        assert (small_run / f"benchmarks/lee2021/scalar/{rule}.tsv").exists()
+
+
+def test_nothing_to_do_after_a_full_run(small_run):
+    proc = snakemake(small_run, "-n")
+    assert "Nothing to be done" in proc.stdout + proc.stderr
+    assert planned_rules(proc) == set()
+
+
+def test_tables_identical_at_j1_and_j2(small_run, tmp_path):
+    workdir = make_workdir(tmp_path / "j1")
+    snakemake(workdir, "-j1")
+    assert table_hashes(workdir) == table_hashes(small_run)
+
+
+@pytest.mark.parametrize(
+    ("edit", "expected"),
+    [
+        (
+            lambda c: c["lee2021"]["scalar"]["fig2"].update(m_values=[1, 2, 3]),
+            {
+                "lee2021_scalar_fig2_simulate",
+                "lee2021_scalar_fig2_summarise",
+                "lee2021_scalar_fig2_plot",
+                "all",
+            },
+        ),
+        (
+            lambda c: c["lee2021"]["scalar"]["fig1"].update(sigma_r=[0.0, 2.0]),
+            {
+                "lee2021_scalar_fig1_simulate",
+                "lee2021_scalar_fig1_summarise",
+                "lee2021_scalar_fig1_plot",
+                "all",
+            },
+        ),
+        (
+            lambda c: c["lee2021"]["scalar"]["plot"].update(dpi=72),
+            {"lee2021_scalar_fig1_plot", "lee2021_scalar_fig2_plot", "all"},
+        ),
+        (
+            lambda c: c["lee2021"]["scalar"]["plot"].update(fig1_clip_quantile=0.8),
+            {"lee2021_scalar_fig1_plot", "all"},
+        ),
+    ],
+    ids=["fig2-m-list", "fig1-sigma-r", "dpi", "fig1-clip"],
+)
+def test_a_config_edit_reruns_only_what_it_feeds(small_run, tmp_path, edit, expected):
+    workdir = tmp_path / "edited"
+    shutil.copytree(small_run, workdir, symlinks=True)
+    cfg = small_config()
+    edit(cfg)
+    make_workdir(workdir, cfg)
+    proc = snakemake(workdir, "-n")
+    assert planned_rules(proc) == expected
+
+
+def _bad(path: str, value=None, delete: bool = False) -> dict:
+    cfg = small_config()
+    *parents, leaf = path.split(".")
+    node = cfg
+    for key in parents:
+        node = node[key]
+    if delete:
+        del node[leaf]
+    else:
+        node[leaf] = value
+    return cfg
+
+
+@pytest.mark.parametrize(
+    ("cfg", "key", "words"),
+    [
+        (_bad("lee2021.scalar.n_samples", -100), "lee2021.scalar.n_samples", "minimum"),
+        (_bad("lee2021.scalar.a_values", [0.5, 1.0]), "lee2021.scalar.a_values.1", "maximum"),
+        (_bad("lee2021.scalar.a_values", [-1.5]), "lee2021.scalar.a_values.0", "minimum"),
+        (_bad("lee2021.scalar.fig1.m_values", [0, 1]), "lee2021.scalar.fig1.m_values.0", "minimum"),
+        (_bad("lee2021.scalar.fig2.m_fixed", 0), "lee2021.scalar.fig2.m_fixed", "minimum"),
+        (
+            _bad("lee2021.scalar.fig1.iterations", delete=True),
+            "lee2021.scalar.fig1",
+            "'iterations' is a required property",
+        ),
+        (
+            _bad("lee2021.scalar.fig1.n_trials", "five"),
+            "lee2021.scalar.fig1.n_trials",
+            "not of type 'integer'",
+        ),
+        (
+            _bad("lee2021.scalar.fig1.sigma_rr", [1.0]),
+            "lee2021.scalar.fig1",
+            "Additional properties",
+        ),
+        (_bad("lee2021.scalar.n_samples", 5), "lee2021.scalar.n_samples", "at least"),
+    ],
+    ids=[
+        "negative-N",
+        "a-above-1",
+        "a-below-minus-1",
+        "m-zero",
+        "m-fixed-zero",
+        "missing-key",
+        "wrong-type",
+        "unknown-key",
+        "N-too-short",
+    ],
+)
+def test_bad_config_stops_before_any_job_naming_the_key(tmp_path, cfg, key, words):
+    workdir = make_workdir(tmp_path, cfg)
+    proc = snakemake(workdir, "-j1", check=False)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert f"'{key}'" in out, out
+    assert words in out, out
+    assert not (workdir / "results").exists()
+    assert not (workdir / "logs").exists()
