@@ -60,3 +60,52 @@ def test_every_key_is_described_and_its_default_is_the_full_reproduction():
         assert len(node.get("description", "")) > 20, f"{path} lacks a description"
         assert "default" in node, f"{path} lacks a default"
         assert node["default"] == value, f"{path}: schema default differs from config.yaml"
+
+
+def _readme_commands() -> list[str]:
+    text = (REPO / "README.md").read_text()
+    section = text.split("## The two commands", 1)[1].split("\n## ", 1)[0]
+    return [
+        block.strip()
+        for block in section.split("```bash")[1:]
+        for block in [block.split("```", 1)[0]]
+    ]
+
+
+def test_readme_has_two_commands_and_ci_runs_the_second_verbatim():
+    commands = _readme_commands()
+    assert len(commands) == 2
+    assert commands[0].endswith("snakemake -j2")
+    assert commands[1].endswith("pytest")
+    assert commands[1] in (REPO / ".ci/run").read_text()
+
+
+def test_environment_has_one_source_of_truth():
+    pins = {}
+    for line in (REPO / "envs/requirements.txt").read_text().splitlines():
+        if line and not line.startswith("#"):
+            name, version = line.split("==")
+            pins[name.lower().replace("_", "-")] = version
+    # every direct dependency of the package, the workflow and the tests is pinned
+    for name in [
+        "numpy",
+        "scipy",
+        "pandas",
+        "matplotlib",
+        "control",
+        "statsmodels",
+        "snakemake",
+        "pyyaml",
+        "jsonschema",
+        "pytest",
+        "ruff",
+        "snakefmt",
+    ]:
+        assert name in pins, f"{name} is not pinned in envs/requirements.txt"
+    conda = yaml.safe_load((REPO / "envs/quietstance.yaml").read_text())
+    pip_section = next(d["pip"] for d in conda["dependencies"] if isinstance(d, dict))
+    assert "-r requirements.txt" in pip_section
+    assert any(d == "python=3.11" for d in conda["dependencies"] if isinstance(d, str))
+    # and every rule runs in it
+    rules = "".join(p.read_text() for p in (REPO / "workflow/rules").glob("*.smk"))
+    assert rules.count("conda:") == rules.count("\nrule ") + rules.startswith("rule ")
