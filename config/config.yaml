@@ -28,4 +28,4 @@ lee2021:
       m_fixed: 5
     plot:
       dpi: 200
-      fig1_clip_quantile: 0.9
+      fig1_clip_quantile: 0.95

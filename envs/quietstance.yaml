@@ -1,6 +1,8 @@
-# Conda environment of every rule (used with `snakemake --sdm conda`). The Python
-# packages come from envs/requirements.txt, the same pinned list the README installs;
-# conda runs pip from this folder, so both paths below are relative to envs/.
+# Conda environment of every rule (used with `snakemake --sdm conda`).
+# The pip list below is envs/requirements.txt, copied inline because Snakemake copies
+# this file elsewhere before creating the environment, so a relative `-r` would not
+# resolve; tests/test_quality.py checks that the two lists are identical. The
+# quietstance package itself is installed by quietstance.post-deploy.sh.
 name: quietstance
 channels:
   - conda-forge
@@ -9,5 +11,86 @@ dependencies:
   - python=3.11
   - pip
   - pip:
-      - -r requirements.txt
-      - -e ..
+      - annotated-types==0.8.0
+      - argparse-dataclass==2.0.0
+      - attrs==26.1.0
+      - black==26.12.0
+      - certifi==2026.10.19.post1
+      - charset-normalizer==3.5.3
+      - click==8.5.1
+      - conda-inject==1.3.2
+      - ConfigArgParse==1.10.2
+      - connection_pool==0.0.3
+      - contourpy==1.3.3
+      - control==0.10.2
+      - cycler==0.12.1
+      - docutils==0.22.4
+      - dpath==2.2.0
+      - fastjsonschema==2.22.3
+      - fonttools==4.69.1
+      - formulaic==1.2.2
+      - gitdb==4.0.12
+      - GitPython==3.2.1
+      - greenlet==3.5.6
+      - humanfriendly==10.1
+      - idna==3.22
+      - immutables==0.21
+      - iniconfig==2.3.1
+      - interface_meta==2.0.1
+      - Jinja2==3.1.6
+      - jsonschema==4.26.0
+      - jsonschema-specifications==2025.9.1
+      - jupyter_core==5.9.1
+      - kiwisolver==1.5.1
+      - MarkupSafe==3.0.4
+      - matplotlib==3.11.2
+      - mypy_extensions==1.2.0
+      - narwhals==2.31.0
+      - nbformat==5.11.1
+      - numpy==2.4.6
+      - packaging==25.0
+      - pandas==3.1.2
+      - pathspec==1.1.1
+      - patsy==1.0.3
+      - pillow==13.0.0
+      - platformdirs==4.14.10
+      - pluggy==1.7.0
+      - psutil==7.2.2
+      - PuLP==3.3.2
+      - pydantic==2.14.4
+      - pydantic_core==2.50.5
+      - Pygments==2.21.0
+      - pyparsing==3.3.3
+      - pytest==9.2.0
+      - python-dateutil==4.0.0
+      - pytokens==0.4.1
+      - PyYAML==6.0.4
+      - referencing==0.37.0
+      - requests==2.34.2
+      - rpds-py==2026.9.1
+      - ruff==0.17.7
+      - scipy==1.17.1
+      - shfmt-py==4.2.0
+      - smart_open==7.7.1
+      - smmap==5.0.3
+      - snakefmt==2.1.0
+      - snakemake==9.27.1
+      - snakemake-interface-common==1.23.0
+      - snakemake-interface-executor-plugins==9.4.0
+      - snakemake-interface-logger-plugins==2.1.0
+      - snakemake-interface-report-plugins==1.3.0
+      - snakemake-interface-scheduler-plugins==2.0.2
+      - snakemake-interface-storage-plugins==4.4.1
+      - SQLAlchemy==2.0.59
+      - sqlmodel==0.0.37
+      - statsmodels==0.15.0
+      - tabulate==0.10.0
+      - tenacity==9.2.1
+      - throttler==1.2.3
+      - traitlets==5.16.1
+      - typing-inspection==0.4.5
+      - typing_extensions==4.16.0
+      - tzdata==2026.6
+      - urllib3==2.8.0
+      - wrapt==2.5.2
+      - yte==1.9.4

@@ -57,17 +57,26 @@ def test_cr_recovers_a_exactly_from_exact_autocorrelations(m):
 
 
 def test_ols_on_exact_autocorrelations_has_the_measurement_noise_bias():
-    # OLS = H^-1 R(1) R(0)^-1 H (Eq. 21): with Sigma_v != 0 it differs from A, and
-    # equals A when Sigma_v = 0 (the limit case).
+    # Eq. (21) on exact R: H^-1 (H A P H^T)(H P H^T + Sigma_v)^-1 H, which differs from A
+    # when Sigma_v != 0 and equals A when Sigma_v = 0 (the limit case).
     a, g, h, sigma_w, sigma_v = _vector_system()
     r, p = _exact_autocorrelation(a, g, h, sigma_w, sigma_v, 1)
     h_inv = np.linalg.inv(h)
-    biased = h_inv @ r[1] @ np.linalg.inv(r[0]) @ h
     expected = h_inv @ (h @ a @ p @ h.T) @ np.linalg.inv(h @ p @ h.T + sigma_v) @ h
+    biased = est.ols_from_autocorrelation(r, h)
     np.testing.assert_allclose(biased, expected, atol=1e-12)
     assert np.linalg.norm(biased - a) > 0.05
     r0, _ = _exact_autocorrelation(a, g, h, sigma_w, 0 * sigma_v, 1)
-    np.testing.assert_allclose(h_inv @ r0[1] @ np.linalg.inv(r0[0]) @ h, a, atol=1e-10)
+    np.testing.assert_allclose(est.ols_from_autocorrelation(r0, h), a, atol=1e-10)
+
+
+def test_ols_from_data_tends_to_its_autocorrelation_form():
+    # the data form (regression pairs) and Eq. (21) on sample R agree to O(1/N)
+    a, g, h, sigma_w, sigma_v = _vector_system()
+    z = _simulate_vector(a, g, h, sigma_w, sigma_v, 2, 2000, make_rng(8, "ols-forms"))
+    from_data = est.ols_estimate(z, h)
+    from_r = est.ols_from_autocorrelation(est.autocorrelation(z, 1), h)
+    np.testing.assert_allclose(from_data, from_r, atol=5e-3)
 
 
 def test_scalar_cr1_is_eq16_and_ols_is_eq17_on_exact_autocorrelations():

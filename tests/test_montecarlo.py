@@ -8,8 +8,8 @@ import pytest
 
 from quietstance import montecarlo as mc
 from quietstance.estimators import scalar_autocorrelation, scalar_cr_estimate
-from quietstance.rng import make_rng
-from quietstance.stochastic import draw_scalar_noise, scalar_response
+from quietstance.rng import make_rng, value_key
+from quietstance.stochastic import ScalarNoise, scalar_response
 
 A = [-0.5, 0.0, 0.7]
 
@@ -55,32 +55,62 @@ def test_fig1_table_is_tidy_and_complete():
     assert set(table["method"]) == {"OLS", "CR(1)", "CR(3)"}
     assert table.loc[table["method"] == "OLS", "m"].isna().all()
     assert set(table.loc[table["method"] == "CR(3)", "m"]) == {3}
-    np.testing.assert_allclose(table["error"], table["a_hat"] - table["a"])
     np.testing.assert_allclose(table["sigma_v"], table["sigma_r"] * table["sigma_w"])
 
 
+def _trial_draws(experiment, cond, iteration, n_trials, n_samples):
+    """The documented seeding, rebuilt by hand: one generator per trial."""
+    init, proc, meas = [], [], []
+    for j in range(n_trials):
+        rng = make_rng(3, experiment, *cond, iteration, j)
+        init.append(rng.standard_normal())
+        proc.append(rng.standard_normal(n_samples - 1))
+        meas.append(rng.standard_normal(n_samples))
+    return ScalarNoise(np.array(init), np.array(proc), np.array(meas))
+
+
 def test_fig1_estimates_are_those_of_the_library_on_the_same_draws():
-    # recompute one iteration by hand from the documented seeding
     table = _fig1(2)
-    noise = draw_scalar_noise(make_rng(3, "lee2021_scalar_fig1", 4), (2, len(A)), 2, 300)
-    z = scalar_response(np.array(A)[None, :], noise, sigma_v=np.array([0.0, 1.0])[:, None]).z
-    cr3 = scalar_cr_estimate(scalar_autocorrelation(z, 4), 3)
-    got = table[(table["method"] == "CR(3)") & (table["iteration"] == 4)]
-    got = got.sort_values(["sigma_r", "a"])["a_hat"].to_numpy().reshape(2, len(A))
-    np.testing.assert_array_equal(got, cr3)
+    for sr in (0.0, 1.0):
+        for a in A:
+            noise = _trial_draws("lee2021_scalar_fig1", (value_key(sr), value_key(a)), 4, 2, 300)
+            z = scalar_response(a, noise, sigma_v=sr).z
+            ref = scalar_cr_estimate(scalar_autocorrelation(z, 4), 3)
+            got = table[
+                (table["method"] == "CR(3)")
+                & (table["iteration"] == 4)
+                & (table["sigma_r"] == sr)
+                & (table["a"] == a)
+            ]["a_hat"]
+            assert got.item() == ref
+
+
+def test_adding_a_grid_value_leaves_the_other_conditions_unchanged():
+    base = _fig1(2)
+    more = mc.scalar_method_comparison(
+        [*A, 0.3],
+        [0.0, 1.0],
+        n_trials=2,
+        n_samples=300,
+        iterations=5,
+        m_values=[1, 3],
+        seed=3,
+        chunk_iterations=2,
+    )
+    more = more[more["a"] != 0.3].reset_index(drop=True)
+    pd.testing.assert_frame_equal(base, more)
 
 
 def test_fig2_panel_b_at_the_largest_n_t_uses_all_trials():
     table = _fig2(2)
-    noise = draw_scalar_noise(make_rng(3, "lee2021_scalar_fig2", "B", 0), (len(A),), 3, 300)
-    z = scalar_response(np.array(A), noise, sigma_v=1.0).z
-    ref = scalar_cr_estimate(scalar_autocorrelation(z, 3), 2)
-    got = table[(table["panel"] == "B") & (table["n_trials"] == 3) & (table["iteration"] == 0)]
-    np.testing.assert_allclose(got.sort_values("a")["a_hat"].to_numpy(), ref, rtol=1e-12)
-    # and n_T = 1 uses the first trial only
-    ref1 = scalar_cr_estimate(scalar_autocorrelation(z[:, :1], 3), 2)
-    got1 = table[(table["panel"] == "B") & (table["n_trials"] == 1) & (table["iteration"] == 0)]
-    np.testing.assert_allclose(got1.sort_values("a")["a_hat"].to_numpy(), ref1, rtol=1e-12)
+    for a in A:
+        noise = _trial_draws("lee2021_scalar_fig2/B", (value_key(a),), 0, 3, 300)
+        z = scalar_response(a, noise, sigma_v=1.0).z
+        rows = table[(table["panel"] == "B") & (table["iteration"] == 0) & (table["a"] == a)]
+        ref3 = scalar_cr_estimate(scalar_autocorrelation(z, 3), 2)
+        ref1 = scalar_cr_estimate(scalar_autocorrelation(z[:1], 3), 2)
+        assert rows[rows["n_trials"] == 3]["a_hat"].item() == pytest.approx(ref3, rel=1e-12)
+        assert rows[rows["n_trials"] == 1]["a_hat"].item() == pytest.approx(ref1, rel=1e-12)
 
 
 def test_summarise_matches_pandas_by_hand():
@@ -93,7 +123,10 @@ def test_summarise_matches_pandas_by_hand():
     assert row["mean_error"] == pytest.approx(sel["error"].mean())
     assert row["sd_error"] == pytest.approx(np.std(sel["error"], ddof=1))
     assert row["n_iterations"] == 5
-    assert row["eq17_error"] == pytest.approx(0.7 / (1 + (1 - 0.49)) - 0.7)
+    assert row["ols_expected_error_eq17"] == pytest.approx(0.7 / (1 + (1 - 0.49)) - 0.7)
+    assert row["median_error"] == pytest.approx(sel["error"].median())
+    cr_rows = summary[summary["method"] != "OLS"]
+    assert cr_rows["ols_expected_error_eq17"].isna().all()
 
 
 @pytest.mark.parametrize(

@@ -57,7 +57,20 @@ def test_every_key_is_described_and_its_default_is_the_full_reproduction():
     leaves = list(_walk(SCHEMA, config, ""))
     assert len(leaves) > 10
     for path, node, value in leaves:
-        assert len(node.get("description", "")) > 20, f"{path} lacks a description"
+        text = node.get("description", "")
+        assert len(text) > 20, f"{path} lacks a description"
+        # every key says where its value comes from: the paper's place, or that it is not
+        # from the paper (a workflow knob or a choice the paper leaves open)
+        sources = (
+            "Eq.",
+            "Fig.",
+            "Section",
+            "Table",
+            "Simulation",
+            "not from the paper",
+            "not listed by the paper",
+        )
+        assert any(word in text for word in sources), f"{path}: description names no source"
         assert "default" in node, f"{path} lacks a default"
         assert node["default"] == value, f"{path}: schema default differs from config.yaml"
 
@@ -104,8 +117,14 @@ def test_environment_has_one_source_of_truth():
         assert name in pins, f"{name} is not pinned in envs/requirements.txt"
     conda = yaml.safe_load((REPO / "envs/quietstance.yaml").read_text())
     pip_section = next(d["pip"] for d in conda["dependencies"] if isinstance(d, dict))
-    assert "-r requirements.txt" in pip_section
+    pinned_lines = [
+        line
+        for line in (REPO / "envs/requirements.txt").read_text().splitlines()
+        if line and not line.startswith("#")
+    ]
+    assert pip_section == pinned_lines, "envs/quietstance.yaml differs from requirements.txt"
     assert any(d == "python=3.11" for d in conda["dependencies"] if isinstance(d, str))
+    assert (REPO / "envs/quietstance.post-deploy.sh").exists()
     # and every rule runs in it
     rules = "".join(p.read_text() for p in (REPO / "workflow/rules").glob("*.smk"))
     assert rules.count("conda:") == rules.count("\nrule ") + rules.startswith("rule ")

@@ -52,13 +52,20 @@ def test_measurement_adds_independent_noise_of_the_given_sd():
     assert abs(np.corrcoef(resid.ravel(), sim.x.ravel())[0, 1]) < 0.01
 
 
-def test_zero_start_is_offered_and_differs():
+def test_zero_start_starts_at_zero_and_stationary_start_does_not():
     noise = draw_scalar_noise(make_rng(14, "x0"), (2,), 3, 10)
-    sim = scalar_response(np.array([0.5, 0.9]), noise, stationary_start=False)
-    assert np.all(sim.x[..., 0] == 0.0)
+    zero = scalar_response(np.array([0.5, 0.9]), noise, stationary_start=False)
+    stat = scalar_response(np.array([0.5, 0.9]), noise, stationary_start=True)
+    assert np.all(zero.x[..., 0] == 0.0)
+    np.testing.assert_allclose(
+        stat.x[..., 0], np.sqrt(scalar_stationary_variance([0.5, 0.9]))[:, None] * noise.initial
+    )
+    # after the start both follow the same recursion: the difference decays as a^t x0
+    diff = stat.x - zero.x
+    np.testing.assert_allclose(diff[..., 1:], np.array([0.5, 0.9])[:, None, None] * diff[..., :-1])
 
 
-def test_same_generator_state_same_draws_and_batches_are_stackable():
+def test_same_generator_state_gives_the_same_draws():
     one = simulate_scalar(np.array([0.2, 0.7]), 2, 30, make_rng(15, "repeat"), sigma_v=1.0)
     two = simulate_scalar(np.array([0.2, 0.7]), 2, 30, make_rng(15, "repeat"), sigma_v=1.0)
     np.testing.assert_array_equal(one.z, two.z)

@@ -81,6 +81,8 @@ def test_figures_draw_every_panel_and_save_reproducibly(tmp_path):
         iterations=3,
         seed=1,
     )
-    fig2 = figures.lee2021_fig2(mc.summarise(hyper, ["panel", "m", "n_trials", "a"], "abs_error"))
+    fig2 = figures.lee2021_fig2(
+        mc.summarise(hyper, ["panel", "m", "n_trials", "sigma_w", "sigma_v", "a"], "abs_error")
+    )
     assert len(fig2.axes) == 4
     assert all(len(ax.lines) == 2 for ax in fig2.axes)

@@ -96,9 +96,13 @@ def test_outputs_exist_and_are_sane(small_run):
     # Eq. (17): OLS shrinks a towards 0 under measurement noise; CR does not
     assert ols.loc[0.8, "mean_error"] < -0.1 and ols.loc[-0.8, "mean_error"] > 0.1
     assert abs(cr.loc[0.8, "mean_error"]) < abs(ols.loc[0.8, "mean_error"]) / 3
+    # the summary rule summarises the estimates rule's table
     fig2 = pd.read_csv(small_run / SCALAR / "tables" / "fig2_abs_error_summary.csv")
+    est2 = pd.read_csv(small_run / SCALAR / "tables" / "fig2_estimates.csv")
     assert set(fig2["panel"]) == {"A", "B"}
-    assert (fig2["mean_abs_error"] >= 0).all()
+    means = est2.groupby(["panel", "m", "n_trials", "a"])["abs_error"].mean()
+    got = fig2.set_index(["panel", "m", "n_trials", "a"])["mean_abs_error"]
+    pd.testing.assert_series_equal(got.sort_index(), means.sort_index(), check_names=False)
     log = (small_run / "logs/lee2021/scalar/fig1_simulate.log").read_text()
     assert re.search(r"\d+/\d+ iterations", log), "no progress in the simulation log"
     for rule in ("fig1_simulate", "fig2_simulate"):
@@ -146,8 +150,12 @@ def test_tables_identical_at_j1_and_j2(small_run, tmp_path):
             lambda c: c["lee2021"]["scalar"]["plot"].update(fig1_clip_quantile=0.8),
             {"lee2021_scalar_fig1_plot", "all"},
         ),
+        (
+            lambda c: c["lee2021"]["scalar"].update(chunk_iterations=1),
+            set(),
+        ),
     ],
-    ids=["fig2-m-list", "fig1-sigma-r", "dpi", "fig1-clip"],
+    ids=["fig2-m-list", "fig1-sigma-r", "dpi", "fig1-clip", "chunk-size"],
 )
 def test_a_config_edit_reruns_only_what_it_feeds(small_run, tmp_path, edit, expected):
     workdir = tmp_path / "edited"

@@ -30,6 +30,7 @@ __all__ = [
     "cr_estimate",
     "cr_estimate_from_data",
     "ols_estimate",
+    "ols_from_autocorrelation",
     "scalar_autocorrelation",
     "scalar_cr_estimate",
     "scalar_ols_estimate",
@@ -181,6 +182,27 @@ def ols_estimate(z: ArrayLike, h: ArrayLike | None = None) -> FloatArray:
     s0 = np.einsum("...ti,...tj->...ij", lagged, lagged).sum(axis=-3)
     # core = s1 s0^{-1}  <=>  core^T = solve(s0^T, s1^T); s0 is symmetric
     core = np.swapaxes(np.linalg.solve(s0, np.swapaxes(s1, -1, -2)), -1, -2)
+    return _apply_h(core, h)
+
+
+def ols_from_autocorrelation(r: ArrayLike, h: ArrayLike | None = None) -> FloatArray:
+    """OLS in its autocorrelation form, Lee et al. Eq. (21): H^{-1} R(1) R(0)^{-1} H.
+
+    Given exact autocorrelations this is the large-sample limit of :func:`ols_estimate`,
+    and so exposes its bias: R(0) contains Sigma_v (Eq. 3) while R(1) does not (Eq. 2).
+
+    Parameters
+    ----------
+    r
+        Autocorrelation matrices, shape ``(..., n_lags >= 2, n_z, n_z)``.
+    h
+        Invertible measurement matrix H; identity if None.
+    """
+    r_arr = np.asarray(r, dtype=float)
+    if r_arr.ndim < 3 or r_arr.shape[-3] < 2:
+        raise ValueError(f"OLS needs autocorrelations at lags 0 and 1; got shape {r_arr.shape}")
+    r0, r1 = r_arr[..., 0, :, :], r_arr[..., 1, :, :]
+    core = np.swapaxes(np.linalg.solve(np.swapaxes(r0, -1, -2), np.swapaxes(r1, -1, -2)), -1, -2)
     return _apply_h(core, h)
 
 

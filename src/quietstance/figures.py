@@ -41,11 +41,12 @@ def _fraction_label(value: float) -> str:
     return f"{value:g}"
 
 
-def lee2021_fig1(summary: pd.DataFrame, clip_quantile: float = 0.9) -> Figure:
+def lee2021_fig1(summary: pd.DataFrame, clip_quantile: float = 0.95) -> Figure:
     """Lee et al. Fig. 1: mean +- sd of a_hat - a against a, one panel per sigma_r.
 
     ``summary`` is the table of :func:`quietstance.montecarlo.summarise_method_comparison`
-    (columns method, sigma_r, a, mean_error, sd_error, eq17_error, n_iterations). The
+    (columns method, sigma_r, a, mean_error, sd_error, ols_expected_error_eq17,
+    n_iterations). The
     dashed line is the large-sample OLS error of Eq. (17). The y-range covers the
     ``clip_quantile`` of the error bars; bars beyond it are clipped and listed in the
     panel so that nothing is hidden.
@@ -90,7 +91,7 @@ def lee2021_fig1(summary: pd.DataFrame, clip_quantile: float = 0.9) -> Figure:
         if not ols.empty:
             ax.plot(
                 ols["a"],
-                ols["eq17_error"],
+                ols["ols_expected_error_eq17"],
                 "--",
                 color=METHOD_STYLE["OLS"]["color"],
                 lw=0.8,
@@ -104,7 +105,9 @@ def lee2021_fig1(summary: pd.DataFrame, clip_quantile: float = 0.9) -> Figure:
             ax.text(
                 0.0,
                 -0.2,
-                "off scale (mean ± SD):\n" + "\n".join(off_scale[:4]),
+                "off scale (mean ± SD):\n"
+                + "\n".join(off_scale[:5])
+                + (f"\n+ {len(off_scale) - 5} more" if len(off_scale) > 5 else ""),
                 transform=ax.transAxes,
                 fontsize=6,
                 va="top",
@@ -121,10 +124,10 @@ def lee2021_fig1(summary: pd.DataFrame, clip_quantile: float = 0.9) -> Figure:
 
 
 def lee2021_fig2(summary: pd.DataFrame) -> Figure:
-    """Lee et al. Fig. 2: mean and SD of |a_CR(m) - a| against a.
+    """Lee et al. Fig. 2: mean and variance of |a_CR(m) - a| against a (log scale).
 
     Column A varies m at fixed n_T; column B varies n_T at fixed m. ``summary`` has
-    columns panel, m, n_trials, a, mean_abs_error, sd_abs_error.
+    columns panel, m, n_trials, sigma_w, sigma_v, a, mean_abs_error, var_abs_error.
     """
     fig, axes = plt.subplots(2, 2, figsize=(9.0, 6.4), sharex=True)
     specs = [("A", "m", "n_trials", "$m$", "$n_T$"), ("B", "n_trials", "m", "$n_T$", "$m$")]
@@ -136,7 +139,7 @@ def lee2021_fig2(summary: pd.DataFrame) -> Figure:
         for i, level in enumerate(levels):
             rows = data[data[vary] == level].sort_values("a")
             color = cmap(i / max(1, len(levels) - 1) * 0.9)
-            for row, stat in enumerate(["mean_abs_error", "sd_abs_error"]):
+            for row, stat in enumerate(["mean_abs_error", "var_abs_error"]):
                 axes[row, col].plot(
                     rows["a"],
                     rows[stat],
@@ -155,10 +158,13 @@ def lee2021_fig2(summary: pd.DataFrame) -> Figure:
         axes[1, col].set_xlabel("true $a$ (dimensionless)")
         axes[0, col].legend(fontsize=7, ncol=2, frameon=False)
     axes[0, 0].set_ylabel(r"mean $|\hat a_{CR(m)} - a|$")
-    axes[1, 0].set_ylabel(r"SD of $|\hat a_{CR(m)} - a|$")
+    axes[1, 0].set_ylabel(r"variance of $|\hat a_{CR(m)} - a|$")
     n_it = int(summary["n_iterations"].max()) if not summary.empty else 0
+    sw = ", ".join(f"{v:g}" for v in sorted(summary["sigma_w"].unique()))
+    sv = ", ".join(f"{v:g}" for v in sorted(summary["sigma_v"].unique()))
     fig.suptitle(
-        rf"CR(m) hyper-parameters, $\sigma_w = \sigma_v = 1$, {n_it} iterations", fontsize=11
+        rf"CR(m) hyper-parameters, $\sigma_w$ = {sw}, $\sigma_v$ = {sv}, {n_it} iterations",
+        fontsize=11,
     )
     fig.tight_layout()
     return fig

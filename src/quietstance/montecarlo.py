@@ -10,8 +10,11 @@ Dynamic System":
 
 Both return tidy per-iteration tables; :func:`summarise` reduces them to mean and
 standard deviation per condition. Memory is bounded by ``chunk_iterations``: only that
-many Monte Carlo iterations are held at once, and because every iteration draws from
-its own generator (:func:`quietstance.rng.make_rng`) the result does not depend on it.
+many Monte Carlo iterations are held at once. Every trial of every condition and
+iteration draws from its own generator, keyed by the condition's values (not its position
+in a list), the iteration and the trial (:func:`quietstance.rng.make_rng`): the result does
+not depend on chunking, and adding a value to a grid leaves the other conditions' draws
+unchanged.
 """
 
 from __future__ import annotations
@@ -29,8 +32,8 @@ from .estimators import (
     scalar_ols_estimate,
     scalar_ols_expected,
 )
-from .rng import make_rng
-from .stochastic import ScalarNoise, draw_scalar_noise, scalar_response
+from .rng import make_rng, value_key
+from .stochastic import ScalarNoise, scalar_response
 
 __all__ = [
     "cr_hyperparameter_study",
@@ -61,6 +64,34 @@ def _chunks(iterations: int, chunk_iterations: int):
     size = max(1, int(chunk_iterations))
     for start in range(0, iterations, size):
         yield range(start, min(iterations, start + size))
+
+
+def _trial_noise(
+    seed: int,
+    experiment: str,
+    conditions: Sequence[tuple[int, ...]],
+    iterations: range,
+    n_trials: int,
+    n_samples: int,
+) -> ScalarNoise:
+    """Standard-normal draws for a chunk: batch shape (len(iterations), len(conditions)).
+
+    Trial ``j`` of condition ``c`` in iteration ``i`` draws from
+    ``make_rng(seed, experiment, *c, i, j)``: its initial value, then its N - 1 process
+    draws, then its N measurement draws.
+    """
+    shape = (len(iterations), len(conditions), n_trials)
+    initial = np.empty(shape)
+    process = np.empty((*shape, n_samples - 1))
+    measurement = np.empty((*shape, n_samples))
+    for ii, i in enumerate(iterations):
+        for ci, cond in enumerate(conditions):
+            for j in range(n_trials):
+                rng = make_rng(seed, experiment, *cond, i, j)
+                initial[ii, ci, j] = rng.standard_normal()
+                process[ii, ci, j] = rng.standard_normal(n_samples - 1)
+                measurement[ii, ci, j] = rng.standard_normal(n_samples)
+    return ScalarNoise(initial=initial, process=process, measurement=measurement)
 
 
 def _progress(label: str, done: int, total: int, started: float) -> None:
@@ -110,7 +141,8 @@ def scalar_method_comparison(
     if sigma_w <= 0:
         raise ValueError(f"sigma_w must be > 0; got {sigma_w}")
 
-    # batch axes: (iteration, sigma_r, a)
+    # batch axes: (iteration, sigma_r, a); conditions are keyed by their values
+    conditions = [(value_key(r), value_key(x)) for r in sr for x in a]
     a_grid = a[None, None, :]
     sv_grid = (sr * sigma_w)[None, :, None]
     max_lag = max(m_list) + 1
@@ -119,16 +151,14 @@ def scalar_method_comparison(
         estimates[f"CR({m})"] = []
     started = time.perf_counter()
     for chunk in _chunks(iterations, chunk_iterations):
-        noises = [
-            draw_scalar_noise(make_rng(seed, experiment, i), (sr.size, a.size), n_trials, n_samples)
-            for i in chunk
-        ]
+        flat = _trial_noise(seed, experiment, conditions, chunk, n_trials, n_samples)
+        grid = (len(chunk), sr.size, a.size, n_trials)
         noise = ScalarNoise(
-            initial=np.stack([n.initial for n in noises]),
-            process=np.stack([n.process for n in noises]),
-            measurement=np.stack([n.measurement for n in noises]),
+            initial=flat.initial.reshape(grid),
+            process=flat.process.reshape(*grid, n_samples - 1),
+            measurement=flat.measurement.reshape(*grid, n_samples),
         )
-        del noises
+        del flat
         sim = scalar_response(a_grid, noise, g=g, h=h, sigma_w=sigma_w, sigma_v=sv_grid)
         del noise
         estimates["OLS"].append(scalar_ols_estimate(sim.z))
@@ -187,18 +217,19 @@ def cr_hyperparameter_study(
 ) -> pd.DataFrame:
     """|a_CR(m) - a| as m and n_T vary (Lee et al., Fig. 2).
 
-    Panel ``A``: ``n_trials_fixed`` trials, every m in ``m_values``, all m computed from
-    the same trials (so that the comparison across m is paired). Panel ``B``: m =
-    ``m_fixed``, every n_T in ``n_trials_values``; per iteration ``max(n_trials_values)``
-    trials are simulated and the estimate for n_T uses the first n_T of them (nested, so
-    the comparison across n_T is paired too). The panels draw independently.
+        Panel ``A``: ``n_trials_fixed`` trials, every m in ``m_values``, all m computed from
+        the same trials (so that the comparison across m is paired). Panel ``B``: m =
+        ``m_fixed``, every n_T in ``n_trials_values``; per iteration ``max(n_trials_values)``
+        trials are simulated and the estimate for n_T uses the first n_T of them (nested, so
+        the comparison across n_T is paired too; each trial has its own generator, so trial j
+    is the same whatever max(n_T) is). The panels draw independently.
 
-    Returns
-    -------
-    DataFrame
-        One row per (panel, m, n_trials, a, iteration) with columns ``panel``, ``m``,
-        ``n_trials``, ``a``, ``sigma_w``, ``sigma_v``, ``n_samples``, ``iteration``,
-        ``a_hat``, ``error`` and ``abs_error``.
+        Returns
+        -------
+        DataFrame
+            One row per (panel, m, n_trials, a, iteration) with columns ``panel``, ``m``,
+            ``n_trials``, ``a``, ``sigma_w``, ``sigma_v``, ``n_samples``, ``iteration``,
+            ``a_hat``, ``error`` and ``abs_error``.
     """
     m_list = [int(m) for m in m_values]
     nt_list = [int(n) for n in n_trials_values]
@@ -227,25 +258,13 @@ def cr_hyperparameter_study(
             }
         )
 
+    conditions = [(value_key(x),) for x in a]
     # Panel A: m varied at n_T = n_trials_fixed.
     max_lag = max(m_list) + 1
     parts_a: dict[int, list[np.ndarray]] = {m: [] for m in m_list}
     for chunk in _chunks(iterations, chunk_iterations):
-        z = np.stack(
-            [
-                scalar_response(
-                    a,
-                    draw_scalar_noise(
-                        make_rng(seed, experiment, "A", i), (a.size,), n_trials_fixed, n_samples
-                    ),
-                    g=g,
-                    h=h,
-                    sigma_w=sigma_w,
-                    sigma_v=sigma_v,
-                ).z
-                for i in chunk
-            ]
-        )
+        noise = _trial_noise(seed, f"{experiment}/A", conditions, chunk, n_trials_fixed, n_samples)
+        z = scalar_response(a[None, :], noise, g=g, h=h, sigma_w=sigma_w, sigma_v=sigma_v).z
         r = scalar_autocorrelation(z, max_lag)
         for m in m_list:
             parts_a[m].append(scalar_cr_estimate(r, m, h))
@@ -258,21 +277,8 @@ def cr_hyperparameter_study(
     parts_b: dict[int, list[np.ndarray]] = {nt: [] for nt in nt_list}
     started = time.perf_counter()
     for chunk in _chunks(iterations, chunk_iterations):
-        z = np.stack(
-            [
-                scalar_response(
-                    a,
-                    draw_scalar_noise(
-                        make_rng(seed, experiment, "B", i), (a.size,), n_max, n_samples
-                    ),
-                    g=g,
-                    h=h,
-                    sigma_w=sigma_w,
-                    sigma_v=sigma_v,
-                ).z
-                for i in chunk
-            ]
-        )
+        noise = _trial_noise(seed, f"{experiment}/B", conditions, chunk, n_max, n_samples)
+        z = scalar_response(a[None, :], noise, g=g, h=h, sigma_w=sigma_w, sigma_v=sigma_v).z
         # per-trial autocorrelations: (iter, n_a, n_max, lags)
         r_trial = scalar_autocorrelation(z[..., None, :], int(m_fixed) + 1)
         r_cum = np.cumsum(r_trial, axis=-2) / np.arange(1, n_max + 1)[:, None]
@@ -289,21 +295,28 @@ def cr_hyperparameter_study(
 
 
 def summarise(estimates: pd.DataFrame, by: Sequence[str], value: str) -> pd.DataFrame:
-    """Mean, standard deviation (ddof = 1), variance and count of ``value`` per group.
+    """Mean, SD (ddof = 1), variance, median, quartiles and count of ``value`` per group.
 
     Returns one row per group with columns ``by`` + ``mean_<value>``, ``sd_<value>``,
-    ``var_<value>`` and ``n_iterations``, groups in sorted order.
+    ``var_<value>``, ``median_<value>``, ``q25_<value>``, ``q75_<value>`` and
+    ``n_iterations``, groups in sorted order. The median and quartiles are robust to the
+    heavy tails of CR(m) near a = 0, where the mean and SD are dominated by a few draws.
     """
     missing = [c for c in [*by, value] if c not in estimates.columns]
     if missing:
         raise KeyError(f"estimates table lacks columns {missing}")
     grouped = estimates.groupby(list(by), sort=True, dropna=False)[value]
-    out = grouped.agg(["mean", "std", "var", "count"]).reset_index()
+    out = grouped.agg(["mean", "std", "var", "median", "count"]).reset_index()
+    out.insert(out.columns.get_loc("count"), "q25", grouped.quantile(0.25).to_numpy())
+    out.insert(out.columns.get_loc("count"), "q75", grouped.quantile(0.75).to_numpy())
     return out.rename(
         columns={
             "mean": f"mean_{value}",
             "std": f"sd_{value}",
             "var": f"var_{value}",
+            "median": f"median_{value}",
+            "q25": f"q25_{value}",
+            "q75": f"q75_{value}",
             "count": "n_iterations",
         }
     )
@@ -314,14 +327,13 @@ def summarise_method_comparison(
 ) -> pd.DataFrame:
     """Fig. 1 summary: mean and sd of a_hat - a per method, sigma_r and a.
 
-    Adds ``eq17_error``: the large-sample OLS error predicted by Eq. (17),
-    a / (1 + (1 - a^2) sigma_v^2 / (h^2 g^2 sigma_w^2)) - a, for every row (it is the
-    OLS expectation; CR's is 0, Eq. 18).
+    Adds ``ols_expected_error_eq17`` on the OLS rows (empty on the CR rows): the
+    large-sample OLS error of Eq. (17),
+    a / (1 + (1 - a^2) sigma_v^2 / (h^2 g^2 sigma_w^2)) - a. (CR's is 0, Eq. 18.)
     """
     out = summarise(estimates, ["method", "m", "sigma_r", "sigma_w", "sigma_v", "a"], "error")
-    out["eq17_error"] = (
-        scalar_ols_expected(out["a"], out["sigma_w"], out["sigma_v"], g, h) - out["a"]
-    )
+    expected = scalar_ols_expected(out["a"], out["sigma_w"], out["sigma_v"], g, h) - out["a"]
+    out["ols_expected_error_eq17"] = expected.where(out["method"] == "OLS")
     return out
 
 

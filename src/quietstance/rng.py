@@ -8,11 +8,12 @@ order in which jobs run.
 
 from __future__ import annotations
 
+import struct
 import zlib
 
 import numpy as np
 
-__all__ = ["make_rng", "stable_key"]
+__all__ = ["make_rng", "stable_key", "value_key"]
 
 
 def stable_key(name: str) -> int:
@@ -21,6 +22,16 @@ def stable_key(name: str) -> int:
     Python's ``hash`` of a string changes between processes; this does not.
     """
     return zlib.crc32(name.encode("utf-8"))
+
+
+def value_key(value: float) -> int:
+    """A stable non-negative integer for a number: the bits of its float64 value.
+
+    Used to key a draw by a condition's value (a = 0.3, say) rather than by its position
+    in a list, so that adding a value to a grid leaves every other condition's draws as
+    they were. ``-0.0`` and ``0.0`` give the same key.
+    """
+    return int.from_bytes(struct.pack("<d", float(value) + 0.0), "little")
 
 
 def make_rng(seed: int, *key: int | str) -> np.random.Generator:

@@ -57,12 +57,15 @@ LEE_SCALAR = config["lee2021"]["scalar"]
 
 
 def lee_scalar_common():
-    """The keys shared by both scalar experiments, as plain Python values."""
+    """The keys shared by both scalar experiments, as plain Python values.
+
+    chunk_iterations is not among them: it bounds memory only, so it reaches the
+    simulate rules as a resource, which (unlike params) triggers no rerun.
+    """
     return {
         "seed": int(LEE_SCALAR["seed"]),
         "a_values": [float(a) for a in LEE_SCALAR["a_values"]],
         "g": float(LEE_SCALAR["g"]),
         "h": float(LEE_SCALAR["h"]),
         "n_samples": int(LEE_SCALAR["n_samples"]),
-        "chunk_iterations": int(LEE_SCALAR["chunk_iterations"]),
     }

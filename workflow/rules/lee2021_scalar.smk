@@ -25,6 +25,7 @@ rule lee2021_scalar_fig1_simulate:
     threads: 1
     resources:
         mem_mb=1500,
+        chunk_iterations=int(LEE_SCALAR["chunk_iterations"]),
     params:
         common=lee_scalar_common(),
         fig1=LEE_SCALAR["fig1"],
@@ -81,6 +82,7 @@ rule lee2021_scalar_fig2_simulate:
     threads: 1
     resources:
         mem_mb=1500,
+        chunk_iterations=int(LEE_SCALAR["chunk_iterations"]),
     params:
         common=lee_scalar_common(),
         fig2=LEE_SCALAR["fig2"],

@@ -25,7 +25,7 @@ estimates = scalar_method_comparison(
     sigma_w=float(fig1["sigma_w"]),
     g=common["g"],
     h=common["h"],
-    chunk_iterations=common["chunk_iterations"],
+    chunk_iterations=int(snakemake.resources.chunk_iterations),
 )
 write_table(estimates, snakemake.output.estimates)
 log.info("wrote %d estimates to %s", len(estimates), snakemake.output.estimates)

@@ -27,7 +27,7 @@ estimates = cr_hyperparameter_study(
     sigma_v=float(fig2["sigma_v"]),
     g=common["g"],
     h=common["h"],
-    chunk_iterations=common["chunk_iterations"],
+    chunk_iterations=int(snakemake.resources.chunk_iterations),
 )
 write_table(estimates, snakemake.output.estimates)
 log.info("wrote %d estimates to %s", len(estimates), snakemake.output.estimates)

@@ -7,6 +7,6 @@ from quietstance.montecarlo import summarise
 
 log = setup_logging(snakemake.log[0])
 estimates = pd.read_csv(snakemake.input.estimates)
-summary = summarise(estimates, ["panel", "m", "n_trials", "a"], "abs_error")
+summary = summarise(estimates, ["panel", "m", "n_trials", "sigma_w", "sigma_v", "a"], "abs_error")
 write_table(summary, snakemake.output.summary)
 log.info("wrote %d rows to %s", len(summary), snakemake.output.summary)
