@@ -10,9 +10,11 @@ configfile: "config/config.yaml"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/lee2021_scalar.smk"
+include: "workflow/rules/masani2014_simulation.smk"
 
 
 rule all:
     default_target: True
     input:
         LEE2021_SCALAR_OUTPUTS,
+        MASANI2014_SIMULATION_OUTPUTS,

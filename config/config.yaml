@@ -29,3 +29,65 @@ lee2021:
     plot:
       dpi: 200
       fig1_clip_quantile: 0.95
+
+posturography:
+  # The one differentiator of every derivative in both Masani studies.
+  differentiator:
+    cutoff_hz: 10.0
+    order: 4
+
+masani2014:
+  simulation:
+    # Masani et al. 2014, Section 2.2 and Appendix 2; Fig. 1 is the model.
+    seed: 20140101
+    pendulums:
+      - {name: average, h: 0.846, m: 59.2, inertia: 55.2}
+      - {name: largest, h: 0.896, m: 68.8, inertia: 69.0}
+      - {name: smallest, h: 0.797, m: 49.6, inertia: 41.3}
+    b: 5.0
+    tau: 0.08
+    grid:
+      kp: [0, 100, 200, 300, 400, 500]
+      ki: [0, 100, 200, 300]
+      kd: [0, 100, 200, 300]
+      k: [0, 100, 200, 300, 400, 500, 600, 700, 800, 900, 1000]
+      inv_omega_n: [0.1, 0.15, 0.2]
+    derivative:
+      form: ideal
+      filter_n: 100.0
+    screening:
+      phase_margin_deg: 5.0
+      gain_margin_db: 2.0
+      gain_margin_reading: upper
+      omega_min: 0.001
+      omega_max: 300.0
+      points_per_decade: 500
+    noise:
+      time_constants:
+        n1: [5.0, 100.0, 200.0]
+        n2: [5.0, 100.0, 200.0]
+        n3: [0.025, 0.25, 0.5]
+      design: levels
+      sd:
+        n1: 0.005
+        n2: 4.5
+        n3: 0.2
+    run:
+      dt: 0.001
+      duration: 150.0
+      transient: 20.0
+      chunks: 2
+    example:
+      pendulum: average
+      kp: 100
+      ki: 100
+      kd: 200
+      k: 600
+      inv_omega_n: 0.1
+      noise_setting: 1
+      window: 20.0
+      stride: 5
+    sensitivity:
+      scales: [0.25, 1.0, 4.0]
+    plot:
+      dpi: 200

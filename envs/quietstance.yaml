@@ -38,15 +38,17 @@ dependencies:
       - iniconfig==2.3.1
       - interface_meta==2.0.1
       - Jinja2==3.1.6
-      - jsonschema==4.26.0
       - jsonschema-specifications==2025.9.1
+      - jsonschema==4.26.0
       - jupyter_core==5.9.1
       - kiwisolver==1.5.1
+      - llvmlite==0.50.0
       - MarkupSafe==3.0.4
       - matplotlib==3.11.2
       - mypy_extensions==1.2.0
       - narwhals==2.31.0
       - nbformat==5.11.1
+      - numba==0.68.1
       - numpy==2.4.6
       - packaging==25.0
       - pandas==3.1.2
@@ -74,13 +76,13 @@ dependencies:
       - smart_open==7.7.1
       - smmap==5.0.3
       - snakefmt==2.1.0
-      - snakemake==9.27.1
       - snakemake-interface-common==1.23.0
       - snakemake-interface-executor-plugins==9.4.0
       - snakemake-interface-logger-plugins==2.1.0
       - snakemake-interface-report-plugins==1.3.0
       - snakemake-interface-scheduler-plugins==2.0.2
       - snakemake-interface-storage-plugins==4.4.1
+      - snakemake==9.27.1
       - SQLAlchemy==2.0.59
       - sqlmodel==0.0.37
       - statsmodels==0.15.0

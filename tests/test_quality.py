@@ -66,6 +66,7 @@ def test_every_key_is_described_and_its_default_is_the_full_reproduction():
             "Fig.",
             "Section",
             "Table",
+            "Appendix",
             "Simulation",
             "not from the paper",
             "not listed by the paper",

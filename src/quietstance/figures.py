@@ -168,3 +168,313 @@ def lee2021_fig2(summary: pd.DataFrame) -> Figure:
     )
     fig.tight_layout()
     return fig
+
+
+# ----------------------------------------------------------------- Masani et al. 2014
+
+_PENDULUM_COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b"]
+_TERM_COLORS = {
+    "Kp": "#1f77b4",
+    "Ki": "#ff7f0e",
+    "Kd": "#d62728",
+    "K": "#2ca02c",
+    "B": "#9467bd",
+    "dTQ": "black",
+}
+
+
+def _p_text(p: float) -> str:
+    return "p < 0.0001" if p < 1e-4 else f"p = {p:.4f}"
+
+
+def masani2014_fig4(sims: pd.DataFrame, corr: pd.DataFrame) -> Figure:
+    """Masani et al. Fig. 4: RMS scatter over all simulations with Pearson r and p.
+
+    ``sims`` has one row per simulation (the RMS columns of
+    :data:`quietstance.simulate.REPORT_UNITS` and ``pendulum``); ``corr`` is
+    :func:`quietstance.sway.fig4`.
+    """
+    labels = {
+        "com_disp_rms_mm": "COM displacement RMS (mm)",
+        "cop_disp_rms_mm": "COP displacement RMS (mm)",
+        "com_vel_rms_mm_s": "COM velocity RMS (mm/s)",
+        "cop_vel_rms_mm_s": "COP velocity RMS (mm/s)",
+        "com_acc_rms_mm_s2": "COM acceleration RMS (mm/s²)",
+    }
+    fig, axes = plt.subplots(1, 3, figsize=(12, 4))
+    pendulums = list(dict.fromkeys(sims["pendulum"]))
+    for ax, (_, row), letter in zip(axes, corr.iterrows(), "ABC", strict=True):
+        for i, pend in enumerate(pendulums):
+            sub = sims[sims["pendulum"] == pend]
+            ax.scatter(
+                sub[row["x"]],
+                sub[row["y"]],
+                s=5,
+                alpha=0.5,
+                color=_PENDULUM_COLORS[i % 5],
+                label=pend,
+                lw=0,
+            )
+        x, y = sims[row["x"]].to_numpy(), sims[row["y"]].to_numpy()
+        slope, intercept = np.polyfit(x, y, 1)
+        xs = np.linspace(x.min(), x.max(), 10)
+        ax.plot(xs, slope * xs + intercept, color="0.2", lw=1)
+        ax.set_xlabel(labels.get(row["x"], row["x"]))
+        ax.set_ylabel(labels.get(row["y"], row["y"]))
+        ax.set_title(
+            f"{letter}: r = {row['r']:.3f}, {_p_text(row['p'])} (n = {row['n']})",
+            fontsize=10,
+            loc="left",
+        )
+        ax.grid(alpha=0.25, lw=0.5)
+    axes[0].legend(fontsize=7, frameon=False, markerscale=2)
+    fig.suptitle("Simulation: correlations of RMS sway measures over all simulations", fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
+def masani2014_fig5(
+    sims: pd.DataFrame,
+    contributions: pd.DataFrame,
+    friedman: pd.DataFrame,
+    order: pd.DataFrame,
+    corr: pd.DataFrame,
+    example: pd.DataFrame,
+    sd: list[float],
+) -> Figure:
+    """Masani et al. Fig. 5: A example channel derivatives, B term contributions
+    (box plots, Friedman p and the Wilcoxon-Bonferroni order), C RMS(dTQ/dt) against
+    each term's RMS with r.
+
+    ``example`` holds the example simulation's per-source series (columns
+    ``<quantity>__n1`` ...), combined here with the noise SDs ``sd``.
+    """
+    from .simulate import SOURCES
+
+    terms = ["Kp", "Ki", "Kd", "K", "B"]
+    cols = {
+        "Kp": "kp_term",
+        "Ki": "ki_term",
+        "Kd": "kd_term",
+        "K": "k_term",
+        "B": "b_term",
+        "dTQ": "torque_deriv",
+    }
+    fig = plt.figure(figsize=(13, 8.5))
+    grid = fig.add_gridspec(3, 5, height_ratios=[1.2, 1.0, 0.9])
+    ax_a = fig.add_subplot(grid[0, :])
+    t = example["time_s"].to_numpy()
+    offset = 0.0
+    series = {}
+    for name, q in cols.items():
+        series[name] = sum(
+            s * example[f"{q}__{src}"].to_numpy() for s, src in zip(sd, SOURCES, strict=True)
+        )
+    span = max(np.ptp(v) for v in series.values())
+    for name in ["dTQ", *terms]:
+        v = series[name]
+        ax_a.plot(t, v - v.mean() - offset, color=_TERM_COLORS[name], lw=0.7)
+        ax_a.text(
+            t[-1] * 1.005,
+            -offset,
+            "dTQ/dt" if name == "dTQ" else f"{name} term",
+            fontsize=8,
+            va="center",
+            color=_TERM_COLORS[name],
+        )
+        offset += 0.8 * span
+    ax_a.set_yticks([])
+    ax_a.set_xlabel("time (s)")
+    ax_a.set_title(
+        f"A: derivative of each channel output (offset; vertical span {span:.0f} N m/s)",
+        fontsize=10,
+        loc="left",
+    )
+    ax_a.set_xlim(t[0], t[-1] * 1.08)
+    ax_b = fig.add_subplot(grid[1, :3])
+    data = [contributions.loc[contributions["term"] == term, "contribution"] for term in terms]
+    ax_b.boxplot(data, tick_labels=[f"{t}-term" for t in terms], showfliers=False)
+    ax_b.set_ylabel("RMS(term) / RMS(dTQ/dt)")
+    ax_b.set_title(
+        f"B: Friedman {_p_text(float(friedman['p'].iloc[0]))}; "
+        f"order {order['order'].iloc[0]}"
+        f"{' (every pair p < 0.05, Bonferroni)' if order['strict'].iloc[0] else ''}",
+        fontsize=10,
+        loc="left",
+    )
+    ax_b.grid(alpha=0.25, lw=0.5, axis="y")
+    ax_info = fig.add_subplot(grid[1, 3:])
+    ax_info.axis("off")
+    ax_info.text(
+        0.0,
+        0.9,
+        f"{len(sims)} simulations\nnoise SDs: n1 {sd[0]:g} rad, n2 {sd[1]:g} N m, n3 {sd[2]:g} N m",
+        fontsize=9,
+        va="top",
+    )
+    for i, term in enumerate(terms):
+        ax = fig.add_subplot(grid[2, i])
+        row = corr[corr["pair"] == f"dTQ - {term}"].iloc[0]
+        ax.scatter(sims[row["x"]], sims[row["y"]], s=4, alpha=0.4, lw=0, color=_TERM_COLORS[term])
+        ax.set_xlabel(f"{term}-term RMS (N m/s)", fontsize=8)
+        if i == 0:
+            ax.set_ylabel("dTQ/dt RMS (N m/s)", fontsize=8)
+        ax.set_title(f"{'C: ' if i == 0 else ''}r = {row['r']:.3f}", fontsize=9, loc="left")
+        ax.tick_params(labelsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def masani2014_screening(table: pd.DataFrame, reading: str) -> Figure:
+    """Where the loop is accepted in the gain grid, per pendulum (rows) and Kd (columns).
+
+    Each cell counts the accepted configurations over Ki and 1/wn at that (K, Kp).
+    """
+    verdict = f"accepted_{reading}"
+    pendulums = list(dict.fromkeys(table["pendulum"]))
+    kds = sorted(table["kd"].unique())
+    kps, ks = sorted(table["kp"].unique()), sorted(table["k"].unique())
+    n_max = table.groupby(["pendulum", "kd", "kp", "k"]).size().max()
+    fig, axes = plt.subplots(
+        len(pendulums),
+        len(kds),
+        figsize=(2.6 * len(kds) + 1, 2.2 * len(pendulums) + 0.6),
+        squeeze=False,
+        sharex=True,
+        sharey=True,
+    )
+    image = None
+    for r, pend in enumerate(pendulums):
+        for c, kd in enumerate(kds):
+            sub = table[(table["pendulum"] == pend) & (table["kd"] == kd)]
+            counts = (
+                sub.groupby(["kp", "k"])[verdict].sum().unstack("k").reindex(index=kps, columns=ks)
+            )
+            ax = axes[r, c]
+            image = ax.imshow(
+                counts.to_numpy(),
+                origin="lower",
+                aspect="auto",
+                cmap="viridis",
+                vmin=0,
+                vmax=n_max,
+                extent=(-0.5, len(ks) - 0.5, -0.5, len(kps) - 0.5),
+            )
+            ax.set_xticks(range(len(ks))[::2], [f"{k:g}" for k in ks][::2], fontsize=7)
+            ax.set_yticks(range(len(kps)), [f"{k:g}" for k in kps], fontsize=7)
+            if r == 0:
+                ax.set_title(f"Kd = {kd:g} N m s/rad", fontsize=9)
+            if c == 0:
+                ax.set_ylabel(f"{pend}\nKp (N m/rad)", fontsize=8)
+            if r == len(pendulums) - 1:
+                ax.set_xlabel("K (N m/rad)", fontsize=8)
+            ax.text(
+                0.02,
+                0.95,
+                f"{int(sub[verdict].sum())}",
+                transform=ax.transAxes,
+                fontsize=8,
+                va="top",
+                color="white",
+            )
+    fig.colorbar(image, ax=axes, shrink=0.8, label=f"accepted of {n_max} (Ki x 1/wn)")
+    fig.suptitle(
+        f"Nyquist screening: accepted configurations ('{reading}' gain-margin "
+        f"reading; {int(table[verdict].sum())} of {len(table)})",
+        fontsize=11,
+    )
+    return fig
+
+
+def masani2014_sway(example: pd.DataFrame, sd: list[float]) -> Figure:
+    """Example sway: COP and COM displacement, and COP and COM velocity, over time."""
+    from .simulate import SOURCES
+
+    def mix(q: str) -> np.ndarray:
+        return sum(
+            s * example[f"{q}__{src}"].to_numpy() for s, src in zip(sd, SOURCES, strict=True)
+        )
+
+    t = example["time_s"].to_numpy()
+    fig, axes = plt.subplots(2, 1, figsize=(10, 5.5), sharex=True)
+    for q, label, color in [("cop", "COP", "#d62728"), ("com", "COM", "#1f77b4")]:
+        v = mix(q) * 1e3
+        axes[0].plot(t, v - v.mean(), color=color, lw=0.9, label=label)
+    for q, label, color in [
+        ("cop_vel", "COP velocity", "#d62728"),
+        ("com_vel", "COM velocity", "#1f77b4"),
+    ]:
+        v = mix(q) * 1e3
+        axes[1].plot(t, v - v.mean(), color=color, lw=0.7, label=label)
+    axes[0].set_ylabel("AP displacement (mm)")
+    axes[1].set_ylabel("AP velocity (mm/s)")
+    axes[1].set_xlabel("time (s)")
+    for ax in axes:
+        ax.legend(fontsize=8, frameon=False, loc="upper right")
+        ax.grid(alpha=0.25, lw=0.5)
+    fig.suptitle("Simulated quiet standing: the example configuration", fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
+def masani2014_sensitivity(table: pd.DataFrame) -> Figure:
+    """The two conclusions across noise-amplitude mixes.
+
+    Top: r(COP vel, COM vel) and r(COP vel, COM acc) per mix; bottom: the median COM
+    displacement and COP velocity RMS. Mixes where Kd is not the dominant term are
+    shaded.
+    """
+    fig, axes = plt.subplots(2, 1, figsize=(max(8, 0.35 * len(table) + 2), 6), sharex=True)
+    x = np.arange(len(table))
+    axes[0].plot(
+        x, table["r_copvel_comvel"], "o", color="#1f77b4", ms=4, label="r(COP vel, COM vel)"
+    )
+    axes[0].plot(
+        x, table["r_copvel_comacc"], "s", color="#d62728", ms=4, label="r(COP vel, COM acc)"
+    )
+    for ax in axes:
+        for xi in x[~table["kd_dominant"].to_numpy(bool)]:
+            ax.axvspan(xi - 0.5, xi + 0.5, color="0.85", lw=0)
+        ax.grid(alpha=0.25, lw=0.5)
+    axes[0].set_ylabel("Pearson r")
+    axes[0].legend(fontsize=8, frameon=False)
+    axes[0].set_title(
+        f"acc > vel in {int(table['acc_beats_vel'].sum())} of {len(table)} mixes; Kd term "
+        f"dominant in {int(table['kd_dominant'].sum())} (grey: not dominant)",
+        fontsize=10,
+        loc="left",
+    )
+    axes[1].plot(
+        x,
+        table["median_com_disp_rms_mm"],
+        "o-",
+        ms=3,
+        color="#1f77b4",
+        label="median COM displacement RMS (mm)",
+    )
+    axes[1].plot(
+        x,
+        table["median_cop_vel_rms_mm_s"],
+        "s-",
+        ms=3,
+        color="#d62728",
+        label="median COP velocity RMS (mm/s)",
+    )
+    axes[1].set_yscale("log")
+    axes[1].legend(fontsize=8, frameon=False)
+    labels = [
+        f"{a:g}/{b:g}/{c:g}" for a, b, c in table[["scale_n1", "scale_n2", "scale_n3"]].to_numpy()
+    ]
+    axes[1].set_xticks(x, labels, rotation=90, fontsize=7)
+    axes[1].set_xlabel("noise SD scale factors n1/n2/n3 (relative to the configured SDs)")
+    fig.tight_layout()
+    return fig
+
+
+__all__ += [
+    "masani2014_fig4",
+    "masani2014_fig5",
+    "masani2014_screening",
+    "masani2014_sensitivity",
+    "masani2014_sway",
+]

@@ -142,3 +142,17 @@ def closed_loop_noise_responses(
     for name in ("n1", "n2", "n3"):
         out[f"torque_{name}"] = -plant_den * out[f"theta_{name}"]
     return out
+
+
+def derivative_coefficient(form: str, filter_n: float) -> float:
+    """The D-term coefficient N (rad/s): ``inf`` for the ideal derivative, else filter_n."""
+    if form == "ideal":
+        return float("inf")
+    if form == "filtered":
+        if not filter_n > 0:
+            raise ValueError(f"the derivative filter coefficient must be > 0; got {filter_n}")
+        return float(filter_n)
+    raise ValueError(f"derivative form must be 'ideal' or 'filtered'; got {form!r}")
+
+
+__all__ += ["derivative_coefficient"]

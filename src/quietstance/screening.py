@@ -197,6 +197,7 @@ def stable_ranges(table: pd.DataFrame, verdict: str, gain_columns: list[str]) ->
         values = accepted[col]
         rows.append(
             {
+                "verdict": verdict,
                 "gain": col,
                 "min_accepted": float(values.min()) if len(values) else np.nan,
                 "max_accepted": float(values.max()) if len(values) else np.nan,
@@ -205,3 +206,94 @@ def stable_ranges(table: pd.DataFrame, verdict: str, gain_columns: list[str]) ->
             }
         )
     return pd.DataFrame(rows)
+
+
+GRID_COLUMNS = ["pendulum", "h", "m", "inertia", "kp", "ki", "kd", "k", "inv_omega_n"]
+
+
+def build_grid(
+    pendulums: list[dict],
+    kp: list[float],
+    ki: list[float],
+    kd: list[float],
+    k: list[float],
+    inv_omega_n: list[float],
+) -> pd.DataFrame:
+    """Every combination of pendulum and gains (Masani et al., Appendix 2), one row each.
+
+    ``pendulums`` are dicts with ``name``, ``h`` (m), ``m`` (kg) and ``inertia``
+    (kg m^2). Rows are ordered by pendulum, then kp, ki, kd, k and inv_omega_n.
+    """
+    import itertools
+
+    rows = []
+    for pend in pendulums:
+        for values in itertools.product(kp, ki, kd, k, inv_omega_n):
+            rows.append(
+                (
+                    pend["name"],
+                    float(pend["h"]),
+                    float(pend["m"]),
+                    float(pend["inertia"]),
+                    *map(float, values),
+                )
+            )
+    return pd.DataFrame(rows, columns=GRID_COLUMNS)
+
+
+def gains_from_table(
+    table: pd.DataFrame, b: float, tau: float, derivative_n: float, g: float = 9.81
+) -> LoopGains:
+    """The :class:`LoopGains` of every row of a grid table (see :func:`build_grid`)."""
+    return LoopGains(
+        kp=table["kp"].to_numpy(float),
+        ki=table["ki"].to_numpy(float),
+        kd=table["kd"].to_numpy(float),
+        k=table["k"].to_numpy(float),
+        b=float(b),
+        tau=float(tau),
+        inv_omega_n=table["inv_omega_n"].to_numpy(float),
+        mgh=(table["m"] * g * table["h"]).to_numpy(float),
+        inertia=table["inertia"].to_numpy(float),
+        derivative_n=float(derivative_n),
+    )
+
+
+def screening_counts(table: pd.DataFrame, readings=GAIN_READINGS) -> pd.DataFrame:
+    """Counts of stable and accepted configurations per pendulum and per gain value.
+
+    One row per (reading, pendulum or "all", gain, value) with ``n_configurations``,
+    ``n_stable`` and ``n_accepted``; gain "any" gives the totals.
+    """
+    rows = []
+    for reading in readings:
+        verdict = f"accepted_{reading}"
+        for pend, sub in [("all", table), *table.groupby("pendulum", sort=False)]:
+            rows.append(
+                {
+                    "reading": reading,
+                    "pendulum": pend,
+                    "gain": "any",
+                    "value": np.nan,
+                    "n_configurations": len(sub),
+                    "n_stable": int(sub["stable"].sum()),
+                    "n_accepted": int(sub[verdict].sum()),
+                }
+            )
+            for gain in ("kp", "ki", "kd", "k", "inv_omega_n"):
+                for value, grp in sub.groupby(gain):
+                    rows.append(
+                        {
+                            "reading": reading,
+                            "pendulum": pend,
+                            "gain": gain,
+                            "value": float(value),
+                            "n_configurations": len(grp),
+                            "n_stable": int(grp["stable"].sum()),
+                            "n_accepted": int(grp[verdict].sum()),
+                        }
+                    )
+    return pd.DataFrame(rows)
+
+
+__all__ += ["GRID_COLUMNS", "build_grid", "gains_from_table", "screening_counts"]

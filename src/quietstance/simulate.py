@@ -37,11 +37,12 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import expm
+import pandas as pd
 from numba import njit
-from scipy.signal import lfilter, ss2tf
+from scipy.linalg import expm
+from scipy.signal import ss2tf
 
-from .posturography import Differentiator, DifferentiatorState
+from .posturography import Differentiator
 from .rng import make_rng
 
 __all__ = [
@@ -495,3 +496,211 @@ def simulate_batch(
     return SimulationResult(
         cov=cov, examples=examples, example_time=np.arange(n_ex) * dt * max(1, example_stride)
     )
+
+
+# ------------------------------------------------------------------ study-level helpers
+
+PLAN_COLUMNS = [
+    "sim_id",
+    "pendulum",
+    "h",
+    "m",
+    "inertia",
+    "kp",
+    "ki",
+    "kd",
+    "k",
+    "inv_omega_n",
+    "noise_setting",
+    "tau_n1",
+    "tau_n2",
+    "tau_n3",
+]
+
+
+def noise_settings(time_constants: dict[str, Sequence[float]], design: str) -> np.ndarray:
+    """The noise time-constant settings (n_settings, 3) in s (Masani et al., Appendix 2).
+
+    ``levels``: level i of every noise at once (as many settings as levels);
+    ``factorial``: every combination of the levels of n1, n2 and n3.
+    """
+    import itertools
+
+    t1, t2, t3 = (list(map(float, time_constants[s])) for s in SOURCES)
+    if design == "levels":
+        if not len(t1) == len(t2) == len(t3):
+            raise ValueError("the 'levels' design needs as many levels for n1, n2 and n3")
+        return np.array(list(zip(t1, t2, t3, strict=True)))
+    if design == "factorial":
+        return np.array(list(itertools.product(t1, t2, t3)))
+    raise ValueError(f"noise design must be 'levels' or 'factorial'; got {design!r}")
+
+
+def simulation_plan(accepted: pd.DataFrame, settings: np.ndarray) -> pd.DataFrame:
+    """Every accepted configuration with every noise setting, one row per simulation.
+
+    ``sim_id`` numbers the simulations in a fixed order (configuration, then setting).
+    """
+    cfg = accepted.reset_index(drop=True)
+    rows = cfg.loc[cfg.index.repeat(len(settings))].reset_index(drop=True)
+    reps = np.tile(np.arange(len(settings)), len(cfg))
+    rows["noise_setting"] = reps
+    rows["tau_n1"], rows["tau_n2"], rows["tau_n3"] = (settings[reps, i] for i in range(3))
+    rows.insert(0, "sim_id", np.arange(len(rows)))
+    return rows[PLAN_COLUMNS]
+
+
+def simulation_key(row) -> tuple[int, ...]:
+    """The identity of a simulation for seeding: the values of its body, gains and
+    noise time constants (not its position in any list)."""
+    from .rng import value_key
+
+    return tuple(
+        value_key(row[c])
+        for c in (
+            "h",
+            "m",
+            "inertia",
+            "kp",
+            "ki",
+            "kd",
+            "k",
+            "inv_omega_n",
+            "tau_n1",
+            "tau_n2",
+            "tau_n3",
+        )
+    )
+
+
+def run_plan(
+    plan: pd.DataFrame,
+    *,
+    b: float,
+    tau: float,
+    derivative_n: float,
+    seed: int,
+    dt: float,
+    duration: float,
+    transient: float,
+    differentiator: Differentiator,
+    example_sim_ids: Sequence[int] = (),
+    example_window: float = 0.0,
+    example_stride: int = 1,
+    label: str = "simulation",
+) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Simulate every row of ``plan``; return (covariances, example series).
+
+    covariances: one row per (sim_id, quantity, source_i, source_j) with i <= j and
+    ``cov`` in the quantity's SI unit squared (see :data:`QUANTITIES`).
+    example series: one row per (sim_id, time_s) with a column ``<quantity>__<source>``
+    for each quantity's response to each unit source.
+    """
+    n = len(plan)
+    systems = BatchSystems(
+        h=plan["h"].to_numpy(float),
+        m=plan["m"].to_numpy(float),
+        inertia=plan["inertia"].to_numpy(float),
+        kp=plan["kp"].to_numpy(float),
+        ki=plan["ki"].to_numpy(float),
+        kd=plan["kd"].to_numpy(float),
+        k=plan["k"].to_numpy(float),
+        b=np.full(n, float(b)),
+        tau=np.full(n, float(tau)),
+        inv_omega_n=plan["inv_omega_n"].to_numpy(float),
+        derivative_n=np.full(n, float(derivative_n)),
+    )
+    keys = [simulation_key(row) for _, row in plan.iterrows()]
+    taus = plan[["tau_n1", "tau_n2", "tau_n3"]].to_numpy(float)
+    sim_ids = plan["sim_id"].to_numpy()
+    positions = [int(np.flatnonzero(sim_ids == s)[0]) for s in example_sim_ids if s in sim_ids]
+    result = simulate_batch(
+        systems,
+        taus,
+        keys=keys,
+        seed=seed,
+        dt=dt,
+        duration=duration,
+        transient=transient,
+        differentiator=differentiator,
+        example_systems=positions,
+        example_window=example_window,
+        example_stride=example_stride,
+        label=label,
+    )
+    qnames = list(QUANTITIES)
+    iu, ju = np.triu_indices(3)
+    cov = result.cov[:, :, iu, ju]  # (B, Q, 6)
+    cov_table = pd.DataFrame(
+        {
+            "sim_id": np.repeat(sim_ids, len(qnames) * iu.size),
+            "quantity": np.tile(np.repeat(qnames, iu.size), n),
+            "source_i": np.tile(np.array(SOURCES)[iu], n * len(qnames)),
+            "source_j": np.tile(np.array(SOURCES)[ju], n * len(qnames)),
+            "cov": cov.reshape(-1),
+        }
+    )
+    frames = []
+    for pos, series in result.examples.items():
+        data = {"sim_id": sim_ids[pos], "time_s": result.example_time}
+        for qi, qn in enumerate(qnames):
+            for si, src in enumerate(SOURCES):
+                data[f"{qn}__{src}"] = series[qi, si]
+        frames.append(pd.DataFrame(data))
+    examples = (
+        pd.concat(frames, ignore_index=True)
+        if frames
+        else pd.DataFrame(columns=["sim_id", "time_s"])
+    )
+    return cov_table, examples
+
+
+#: report units: (column suffix, factor from SI)
+REPORT_UNITS = {
+    "cop": ("cop_disp_rms_mm", 1e3),
+    "com": ("com_disp_rms_mm", 1e3),
+    "cop_vel": ("cop_vel_rms_mm_s", 1e3),
+    "com_vel": ("com_vel_rms_mm_s", 1e3),
+    "com_acc": ("com_acc_rms_mm_s2", 1e3),
+    "com_jerk": ("com_jerk_rms_mm_s3", 1e3),
+    "torque_deriv": ("torque_deriv_rms_nm_s", 1.0),
+    "kp_term": ("kp_term_rms_nm_s", 1.0),
+    "ki_term": ("ki_term_rms_nm_s", 1.0),
+    "kd_term": ("kd_term_rms_nm_s", 1.0),
+    "k_term": ("k_term_rms_nm_s", 1.0),
+    "b_term": ("b_term_rms_nm_s", 1.0),
+}
+
+
+def mix_rms(covariances: pd.DataFrame, sd: Sequence[float]) -> pd.DataFrame:
+    """RMS of every quantity for noise standard deviations ``sd`` = (n1 rad, n2 N m,
+    n3 N m): sqrt(sd^T C sd) from the per-source covariances (exact, same realisation).
+
+    Returns one row per sim_id with the columns of :data:`REPORT_UNITS` (mm, mm/s,
+    mm/s^2, mm/s^3 and N m/s).
+    """
+    sd = np.asarray(sd, dtype=float)
+    index = {s: i for i, s in enumerate(SOURCES)}
+    i = covariances["source_i"].map(index).to_numpy()
+    j = covariances["source_j"].map(index).to_numpy()
+    weight = np.where(i == j, 1.0, 2.0) * sd[i] * sd[j]
+    var = covariances["cov"].to_numpy() * weight
+    frame = pd.DataFrame(
+        {"sim_id": covariances["sim_id"], "quantity": covariances["quantity"], "var": var}
+    )
+    total = frame.groupby(["sim_id", "quantity"], sort=True)["var"].sum().unstack("quantity")
+    out = pd.DataFrame({"sim_id": total.index.to_numpy()})
+    for q, (col, factor) in REPORT_UNITS.items():
+        out[col] = np.sqrt(np.maximum(total[q].to_numpy(), 0.0)) * factor
+    return out
+
+
+__all__ += [
+    "PLAN_COLUMNS",
+    "REPORT_UNITS",
+    "mix_rms",
+    "noise_settings",
+    "run_plan",
+    "simulation_key",
+    "simulation_plan",
+]

@@ -25,3 +25,60 @@ lee2021:
     plot:
       dpi: 60
       fig1_clip_quantile: 0.9
+posturography:
+  differentiator:
+    cutoff_hz: 10.0
+    order: 4
+masani2014:
+  simulation:
+    seed: 11
+    pendulums:
+      - {name: average, h: 0.846, m: 59.2, inertia: 55.2}
+      - {name: smallest, h: 0.797, m: 49.6, inertia: 41.3}
+    b: 5.0
+    tau: 0.08
+    grid:
+      kp: [0, 100, 200]
+      ki: [0, 100]
+      kd: [100, 200]
+      k: [500, 600, 700]
+      inv_omega_n: [0.1]
+    derivative:
+      form: ideal
+      filter_n: 100.0
+    screening:
+      phase_margin_deg: 5.0
+      gain_margin_db: 2.0
+      gain_margin_reading: upper
+      omega_min: 0.001
+      omega_max: 300.0
+      points_per_decade: 200
+    noise:
+      time_constants:
+        n1: [5.0, 100.0]
+        n2: [5.0, 100.0]
+        n3: [0.025, 0.25]
+      design: levels
+      sd:
+        n1: 0.005
+        n2: 4.5
+        n3: 0.2
+    run:
+      dt: 0.001
+      duration: 8.0
+      transient: 2.0
+      chunks: 2
+    example:
+      pendulum: average
+      kp: 100
+      ki: 100
+      kd: 200
+      k: 600
+      inv_omega_n: 0.1
+      noise_setting: 1
+      window: 4.0
+      stride: 5
+    sensitivity:
+      scales: [0.5, 2.0]
+    plot:
+      dpi: 60

@@ -50,7 +50,63 @@ def validate_config(cfg):
         )
 
 
+def check_masani(cfg):
+    """Checks the schema cannot express; each names the key."""
+    sim = cfg["masani2014"]["simulation"]
+    run = sim["run"]
+    ratio = sim["tau"] / run["dt"]
+    if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
+        raise WorkflowError(
+            "Invalid configuration: config key 'masani2014.simulation.run.dt' is "
+            f"{run['dt']} s, but the delay tau = {sim['tau']} s must be a whole number of "
+            "steps."
+        )
+    tcs = sim["noise"]["time_constants"]
+    if sim["noise"]["design"] == "levels" and not len(tcs["n1"]) == len(
+        tcs["n2"]
+    ) == len(tcs["n3"]):
+        raise WorkflowError(
+            "Invalid configuration: config key 'masani2014.simulation.noise.design' is "
+            "'levels', which needs as many time constants for n1, n2 and n3."
+        )
+    names = [p["name"] for p in sim["pendulums"]]
+    if len(set(names)) != len(names):
+        raise WorkflowError(
+            "Invalid configuration: config key 'masani2014.simulation.pendulums' has "
+            "repeated names."
+        )
+    ex = sim["example"]
+    if ex["pendulum"] not in names:
+        raise WorkflowError(
+            "Invalid configuration: config key 'masani2014.simulation.example.pendulum' "
+            f"is {ex['pendulum']!r}, not one of the pendulums {names}."
+        )
+    for key in ("kp", "ki", "kd", "k", "inv_omega_n"):
+        if not any(abs(ex[key] - v) < 1e-12 for v in sim["grid"][key]):
+            raise WorkflowError(
+                f"Invalid configuration: config key 'masani2014.simulation.example.{key}' "
+                f"is {ex[key]}, which is not in the grid {sim['grid'][key]}."
+            )
+    n_settings = (
+        len(tcs["n1"])
+        if sim["noise"]["design"] == "levels"
+        else len(tcs["n1"]) * len(tcs["n2"]) * len(tcs["n3"])
+    )
+    if ex["noise_setting"] >= n_settings:
+        raise WorkflowError(
+            "Invalid configuration: config key "
+            "'masani2014.simulation.example.noise_setting' is "
+            f"{ex['noise_setting']}, but there are only {n_settings} noise settings."
+        )
+    if ex["window"] > run["duration"]:
+        raise WorkflowError(
+            "Invalid configuration: config key 'masani2014.simulation.example.window' "
+            "exceeds run.duration."
+        )
+
+
 validate_config(config)
+check_masani(config)
 
 
 LEE_SCALAR = config["lee2021"]["scalar"]
@@ -69,3 +125,34 @@ def lee_scalar_common():
         "h": float(LEE_SCALAR["h"]),
         "n_samples": int(LEE_SCALAR["n_samples"]),
     }
+
+
+MASANI_SIM = config["masani2014"]["simulation"]
+DIFFERENTIATOR = config["posturography"]["differentiator"]
+
+
+def masani_loop_params():
+    """Body and loop constants shared by the Masani simulation rules (plain values)."""
+    return {
+        "pendulums": [dict(p) for p in MASANI_SIM["pendulums"]],
+        "b": float(MASANI_SIM["b"]),
+        "tau": float(MASANI_SIM["tau"]),
+        "derivative": dict(MASANI_SIM["derivative"]),
+    }
+
+
+def masani_run_params():
+    """Seed, run lengths and the differentiator of the Masani simulations."""
+    return {
+        "seed": int(MASANI_SIM["seed"]),
+        "dt": float(MASANI_SIM["run"]["dt"]),
+        "duration": float(MASANI_SIM["run"]["duration"]),
+        "transient": float(MASANI_SIM["run"]["transient"]),
+        "differentiator": dict(DIFFERENTIATOR),
+    }
+
+
+def masani_noise_sd():
+    """The noise SDs (n1 rad, n2 N m, n3 N m) as a plain list."""
+    sd = MASANI_SIM["noise"]["sd"]
+    return [float(sd["n1"]), float(sd["n2"]), float(sd["n3"])]

@@ -7,9 +7,17 @@ description: >
   silently ignored.
 type: object
 additionalProperties: false
-required: [lee2021]
+required: [lee2021, posturography, masani2014]
 
 $defs:
+  gain_list:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {type: number, minimum: 0}
+  positive_number:
+    type: number
+    exclusiveMinimum: 0
   positive_int:
     type: integer
     minimum: 1
@@ -188,3 +196,226 @@ properties:
                   bars beyond it (CR(1) near a = 0) are clipped and listed in the panel.
                 $ref: "#/$defs/probability_quantile"
                 default: 0.95
+
+  posturography:
+    description: Signal processing shared by the Masani simulation and experiment studies.
+    type: object
+    additionalProperties: false
+    required: [differentiator]
+    properties:
+      differentiator:
+        description: >
+          The one differentiator of every derivative (COP and COM velocity, laser COM
+          acceleration, jerk, torque and channel derivatives): a Butterworth low-pass
+          then a backward difference. Not from the paper, which names no filter; the
+          field low-passes sway at 5-10 Hz before differentiating, and a steep
+          (4th-order) filter makes derivative RMS values independent of the sampling
+          rate (1 ms and 0.5 ms agree). The filter is causal; its delay (26 ms) changes
+          no RMS value.
+        type: object
+        additionalProperties: false
+        required: [cutoff_hz, order]
+        properties:
+          cutoff_hz:
+            description: Low-pass cut-off (Hz, -3 dB); not from the paper (see above).
+            $ref: "#/$defs/positive_number"
+            default: 10.0
+          order:
+            description: Butterworth order; not from the paper (see above). At least 3, so that derivative RMS values converge as dt -> 0.
+            type: integer
+            minimum: 3
+            maximum: 8
+            default: 4
+  masani2014:
+    description: Masani, Vette, Abe & Nakazawa 2014, "Center of pressure velocity reflects body acceleration rather than body velocity during quiet standing".
+    type: object
+    additionalProperties: false
+    required: [simulation]
+    properties:
+      simulation:
+        description: The simulation study (Section 2.2, Fig. 1, Appendix 2).
+        type: object
+        additionalProperties: false
+        required: [seed, pendulums, b, tau, grid, derivative, screening, noise, run, example, sensitivity, plot]
+        properties:
+          seed:
+            description: >
+              Root seed (not from the paper). Each simulation draws from
+              SeedSequence(seed, spawn_key=(its body, gains and noise time constants)),
+              so results depend neither on -j nor on the number of chunks.
+            type: integer
+            minimum: 0
+            default: 20140101
+          pendulums:
+            description: >
+              The three inverted pendulums of Appendix 2 (the average, largest and
+              smallest subjects): h = COM height above the ankle (m), m = mass (kg),
+              inertia = moment of inertia about the ankle (kg m^2).
+            type: array
+            minItems: 1
+            items:
+              type: object
+              additionalProperties: false
+              required: [name, h, m, inertia]
+              properties:
+                name: {type: string, pattern: "^[A-Za-z0-9_-]+$"}
+                h: {$ref: "#/$defs/positive_number"}
+                m: {$ref: "#/$defs/positive_number"}
+                inertia: {$ref: "#/$defs/positive_number"}
+            default:
+              - {name: average, h: 0.846, m: 59.2, inertia: 55.2}
+              - {name: largest, h: 0.896, m: 68.8, inertia: 69.0}
+              - {name: smallest, h: 0.797, m: 49.6, inertia: 41.3}
+          b:
+            description: Mechanical viscosity B (N m s/rad), Appendix 2.
+            type: number
+            minimum: 0
+            default: 5.0
+          tau:
+            description: Total neural time delay tau (s), Appendix 2. run.dt must divide it.
+            $ref: "#/$defs/positive_number"
+            default: 0.08
+          grid:
+            description: >
+              The gain grid of Appendix 2: Kp (N m/rad), Ki (N m/(rad s)), Kd (N m s/rad),
+              K (N m/rad) and 1/wn (s) of the NMS filter.
+            type: object
+            additionalProperties: false
+            required: [kp, ki, kd, k, inv_omega_n]
+            properties:
+              kp: {description: "Neural proportional gains Kp (N m/rad), Appendix 2: 0-500 by 100.", $ref: "#/$defs/gain_list", default: [0, 100, 200, 300, 400, 500]}
+              ki: {description: "Neural integral gains Ki (N m/(rad s)), Appendix 2: 0-300 by 100.", $ref: "#/$defs/gain_list", default: [0, 100, 200, 300]}
+              kd: {description: "Neural derivative gains Kd (N m s/rad), Appendix 2: 0-300 by 100.", $ref: "#/$defs/gain_list", default: [0, 100, 200, 300]}
+              k: {description: "Mechanical stiffness K (N m/rad), Appendix 2: 0-1000 by 100.", $ref: "#/$defs/gain_list", default: [0, 100, 200, 300, 400, 500, 600, 700, 800, 900, 1000]}
+              inv_omega_n:
+                description: "NMS time constants 1/wn (s), Appendix 2: 0.1-0.2 by 0.05."
+                type: array
+                minItems: 1
+                uniqueItems: true
+                items: {$ref: "#/$defs/positive_number"}
+                default: [0.1, 0.15, 0.2]
+          derivative:
+            description: >
+              The D term of the neural PID. Fig. 1 shows no derivative filter, so the
+              default is the ideal derivative Kd s (the sensory noise's derivative enters
+              as its increment over each step); "filtered" is Simulink's PID block,
+              Kd N s / (s + N). Screening and simulation always use the same form.
+            type: object
+            additionalProperties: false
+            required: [form, filter_n]
+            properties:
+              form:
+                description: "ideal (Fig. 1 as drawn) or filtered (not from the paper: Simulink's default PID block)."
+                enum: [ideal, filtered]
+                default: ideal
+              filter_n:
+                description: Filter coefficient N (rad/s) of the filtered form; not from the paper (Simulink's default is 100).
+                $ref: "#/$defs/positive_number"
+                default: 100.0
+          screening:
+            description: >
+              The Nyquist screen (Section 2.2.2): exact frequency response, encirclement
+              count, gain margin 2 dB and phase margin 5 degrees. "Gain margin 2 dB" can be
+              read two ways for this open-loop-unstable loop; both verdicts are always
+              computed and reported, and gain_margin_reading picks the one that selects
+              the simulated configurations.
+            type: object
+            additionalProperties: false
+            required: [phase_margin_deg, gain_margin_db, gain_margin_reading, omega_min, omega_max, points_per_decade]
+            properties:
+              phase_margin_deg: {description: "Required phase margin at every gain crossover (degrees), Section 2.2.2.", type: number, minimum: 0, default: 5.0}
+              gain_margin_db: {description: "Required gain margin (dB), Section 2.2.2.", type: number, minimum: 0, default: 2.0}
+              gain_margin_reading:
+                description: >
+                  upper = every upper gain margin >= 2 dB (MATLAB's margin); both = every
+                  -180 degree crossing at least 2 dB from 0 dB, lower margins and the
+                  omega = 0 crossing (Ki = 0) included. Section 2.2.2 does not say which.
+                enum: [upper, both]
+                default: upper
+              omega_min: {description: "Lowest frequency of the screening grid (rad/s); not from the paper.", $ref: "#/$defs/positive_number", default: 0.001}
+              omega_max: {description: "Highest frequency (rad/s); not from the paper. Beyond it |L| must be provably below 0.5.", $ref: "#/$defs/positive_number", default: 300.0}
+              points_per_decade: {description: "Logarithmic grid density; not from the paper. Crossings are refined by bisection.", type: integer, minimum: 50, default: 500}
+          noise:
+            description: >
+              The three noises of Fig. 1, each first-order low-pass filtered Gaussian
+              white noise (an Ornstein-Uhlenbeck process) with a time constant from
+              Appendix 2 and a stationary SD.
+            type: object
+            additionalProperties: false
+            required: [time_constants, design, sd]
+            properties:
+              time_constants:
+                description: The time constants (s) of Appendix 2.
+                type: object
+                additionalProperties: false
+                required: [n1, n2, n3]
+                properties:
+                  n1: {description: "Sensory noise n1 (s), Appendix 2.", type: array, minItems: 1, items: {$ref: "#/$defs/positive_number"}, default: [5.0, 100.0, 200.0]}
+                  n2: {description: "Motor noise n2 (s), Appendix 2.", type: array, minItems: 1, items: {$ref: "#/$defs/positive_number"}, default: [5.0, 100.0, 200.0]}
+                  n3: {description: "Neuro-mechanical noise n3 (s), Appendix 2.", type: array, minItems: 1, items: {$ref: "#/$defs/positive_number"}, default: [0.025, 0.25, 0.5]}
+              design:
+                description: >
+                  levels = level i of every noise at once (3 settings); factorial = every
+                  combination (27). Appendix 2 lists the levels without saying how they
+                  were combined (not from the paper either way).
+                enum: [levels, factorial]
+                default: levels
+              sd:
+                description: >
+                  Stationary SDs (not from the paper, which gives none): n1 in rad, n2 and n3
+                  in N m. Chosen for physiological sway at the median accepted
+                  configuration (Kp 100, Ki 100, Kd 200, K 600, 1/wn 0.1 s, average
+                  pendulum) under the middle noise setting: the slow sensory and motor
+                  noises share the COM sway equally (about 2.8 mm RMS each, 4 mm in all)
+                  and the fast neuro-mechanical noise brings the COP velocity RMS to about
+                  10 mm/s. They were not tuned to any correlation of the paper; the
+                  sensitivity block shows how the conclusions depend on them.
+                type: object
+                additionalProperties: false
+                required: [n1, n2, n3]
+                properties:
+                  n1: {description: "Sensory noise SD (rad); not from the paper (see above).", type: number, minimum: 0, default: 0.005}
+                  n2: {description: "Motor noise SD (N m); not from the paper (see above).", type: number, minimum: 0, default: 4.5}
+                  n3: {description: "Neuro-mechanical noise SD (N m); not from the paper (see above).", type: number, minimum: 0, default: 0.2}
+          run:
+            description: Simulation length and step (Section 2.2.2).
+            type: object
+            additionalProperties: false
+            required: [dt, duration, transient, chunks]
+            properties:
+              dt: {description: "Time step (s); not from the paper. Must divide tau; RMS values agree at 1 ms and 0.5 ms.", $ref: "#/$defs/positive_number", default: 0.001}
+              duration: {description: "Analysed length of each simulation (s): 150 s, Section 2.2.2.", $ref: "#/$defs/positive_number", default: 150.0}
+              transient: {description: "Initial transient simulated and discarded (s); not from the paper. Noises start stationary; 20 s lets the loop settle.", type: number, minimum: 0, default: 20.0}
+              chunks: {description: "Number of scatter jobs the simulations are split into (a workflow knob, not from the paper); results do not depend on it.", type: integer, minimum: 1, maximum: 1000, default: 2}
+          example:
+            description: The configuration whose time series Fig. 5A and the sway figure show (not from the paper, which does not say which it plotted); it must be in the grid and accepted.
+            type: object
+            additionalProperties: false
+            required: [pendulum, kp, ki, kd, k, inv_omega_n, noise_setting, window, stride]
+            properties:
+              pendulum: {description: "Pendulum name; not from the paper.", type: string, default: average}
+              kp: {description: "Kp (N m/rad); not from the paper.", type: number, default: 100}
+              ki: {description: "Ki (N m/(rad s)); not from the paper.", type: number, default: 100}
+              kd: {description: "Kd (N m s/rad); not from the paper.", type: number, default: 200}
+              k: {description: "K (N m/rad); not from the paper.", type: number, default: 600}
+              inv_omega_n: {description: "1/wn (s); not from the paper.", type: number, default: 0.1}
+              noise_setting: {description: "Index of the noise setting (0-based); not from the paper.", type: integer, minimum: 0, default: 1}
+              window: {description: "Seconds of series kept from the start of the analysed window; not from the paper.", $ref: "#/$defs/positive_number", default: 20.0}
+              stride: {description: "Keep every stride-th sample of the example series; not from the paper.", type: integer, minimum: 1, default: 5}
+          sensitivity:
+            description: >
+              Noise-amplitude mixes for the sensitivity analysis (not from the paper): every
+              combination of these factors on the three SDs (3^3 = 27 mixes by default),
+              computed exactly from the same simulations.
+            type: object
+            additionalProperties: false
+            required: [scales]
+            properties:
+              scales: {description: "Factors on each noise SD; not from the paper.", type: array, minItems: 1, items: {$ref: "#/$defs/positive_number"}, default: [0.25, 1.0, 4.0]}
+          plot:
+            description: Figure style only (not from the paper).
+            type: object
+            additionalProperties: false
+            required: [dpi]
+            properties:
+              dpi: {description: "Resolution of the PNG figures (dots per inch); not from the paper.", type: integer, minimum: 50, maximum: 1200, default: 200}

@@ -1,0 +1,272 @@
+# Masani et al. 2014: the simulation study (Section 2.2, Figs. 4-5, Appendix 2).
+# screen -> plan -> simulate (scattered in chunks) -> gather -> RMS -> stats -> figures.
+
+MASANI_SIM_DIR = "results/masani2014/simulation"
+MASANI_CHUNKS = list(range(int(MASANI_SIM["run"]["chunks"])))
+
+MASANI2014_SIMULATION_OUTPUTS = [
+    f"{MASANI_SIM_DIR}/tables/screening_counts.csv",
+    f"{MASANI_SIM_DIR}/tables/fig4_correlations.csv",
+    f"{MASANI_SIM_DIR}/tables/fig5_order.csv",
+    f"{MASANI_SIM_DIR}/tables/sensitivity.csv",
+    *expand(
+        f"{MASANI_SIM_DIR}/figures/{{fig}}.{{ext}}",
+        fig=["fig4", "fig5", "screening", "sway", "sensitivity"],
+        ext=["png", "pdf"],
+    ),
+]
+
+
+rule masani2014_screen:
+    output:
+        screening=f"{MASANI_SIM_DIR}/tables/screening.csv",
+        counts=f"{MASANI_SIM_DIR}/tables/screening_counts.csv",
+        ranges=f"{MASANI_SIM_DIR}/tables/screening_ranges.csv",
+    log:
+        "logs/masani2014/simulation/screen.log",
+    benchmark:
+        "benchmarks/masani2014/simulation/screen.tsv"
+    conda:
+        QUIETSTANCE_ENV
+    params:
+        loop=masani_loop_params(),
+        grid=MASANI_SIM["grid"],
+        screening=MASANI_SIM["screening"],
+    script:
+        "../scripts/masani2014_screen.py"
+
+
+rule masani2014_plan:
+    input:
+        screening=rules.masani2014_screen.output.screening,
+    output:
+        plan=f"{MASANI_SIM_DIR}/tables/simulation_plan.csv",
+    log:
+        "logs/masani2014/simulation/plan.log",
+    conda:
+        QUIETSTANCE_ENV
+    params:
+        reading=MASANI_SIM["screening"]["gain_margin_reading"],
+        time_constants=MASANI_SIM["noise"]["time_constants"],
+        design=MASANI_SIM["noise"]["design"],
+    script:
+        "../scripts/masani2014_plan.py"
+
+
+rule masani2014_simulate:
+    input:
+        plan=rules.masani2014_plan.output.plan,
+    output:
+        covariances=f"{MASANI_SIM_DIR}/tables/chunks/covariances_{{chunk}}.csv",
+    log:
+        "logs/masani2014/simulation/simulate_{chunk}.log",
+    benchmark:
+        "benchmarks/masani2014/simulation/simulate_{chunk}.tsv"
+    wildcard_constraints:
+        chunk=r"\d+",
+    conda:
+        QUIETSTANCE_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+    params:
+        chunks=len(MASANI_CHUNKS),
+        loop=masani_loop_params(),
+        run=masani_run_params(),
+    script:
+        "../scripts/masani2014_simulate.py"
+
+
+rule masani2014_gather:
+    input:
+        chunks=expand(
+            f"{MASANI_SIM_DIR}/tables/chunks/covariances_{{chunk}}.csv",
+            chunk=MASANI_CHUNKS,
+        ),
+    output:
+        covariances=f"{MASANI_SIM_DIR}/tables/simulation_covariances.csv",
+    log:
+        "logs/masani2014/simulation/gather.log",
+    conda:
+        QUIETSTANCE_ENV
+    script:
+        "../scripts/masani2014_gather.py"
+
+
+rule masani2014_example:
+    input:
+        plan=rules.masani2014_plan.output.plan,
+    output:
+        series=f"{MASANI_SIM_DIR}/tables/example_series.csv",
+    log:
+        "logs/masani2014/simulation/example.log",
+    conda:
+        QUIETSTANCE_ENV
+    params:
+        loop=masani_loop_params(),
+        run=masani_run_params(),
+        example=MASANI_SIM["example"],
+    script:
+        "../scripts/masani2014_example.py"
+
+
+rule masani2014_rms:
+    input:
+        plan=rules.masani2014_plan.output.plan,
+        covariances=rules.masani2014_gather.output.covariances,
+    output:
+        simulations=f"{MASANI_SIM_DIR}/tables/simulations.csv",
+    log:
+        "logs/masani2014/simulation/rms.log",
+    conda:
+        QUIETSTANCE_ENV
+    params:
+        sd=masani_noise_sd(),
+    script:
+        "../scripts/masani2014_rms.py"
+
+
+rule masani2014_stats:
+    input:
+        simulations=rules.masani2014_rms.output.simulations,
+    output:
+        fig4=f"{MASANI_SIM_DIR}/tables/fig4_correlations.csv",
+        contributions=f"{MASANI_SIM_DIR}/tables/fig5_contributions.csv",
+        friedman=f"{MASANI_SIM_DIR}/tables/fig5_friedman.csv",
+        wilcoxon=f"{MASANI_SIM_DIR}/tables/fig5_wilcoxon.csv",
+        order=f"{MASANI_SIM_DIR}/tables/fig5_order.csv",
+        correlations=f"{MASANI_SIM_DIR}/tables/fig5_correlations.csv",
+    log:
+        "logs/masani2014/simulation/stats.log",
+    conda:
+        QUIETSTANCE_ENV
+    script:
+        "../scripts/masani2014_stats.py"
+
+
+rule masani2014_sensitivity:
+    input:
+        covariances=rules.masani2014_gather.output.covariances,
+    output:
+        sensitivity=f"{MASANI_SIM_DIR}/tables/sensitivity.csv",
+    log:
+        "logs/masani2014/simulation/sensitivity.log",
+    benchmark:
+        "benchmarks/masani2014/simulation/sensitivity.tsv"
+    conda:
+        QUIETSTANCE_ENV
+    params:
+        sd=masani_noise_sd(),
+        scales=[float(s) for s in MASANI_SIM["sensitivity"]["scales"]],
+    script:
+        "../scripts/masani2014_sensitivity.py"
+
+
+rule masani2014_fig4:
+    input:
+        simulations=rules.masani2014_rms.output.simulations,
+        correlations=rules.masani2014_stats.output.fig4,
+    output:
+        png=report(
+            f"{MASANI_SIM_DIR}/figures/fig4.png",
+            caption="../report/masani2014_fig4.rst",
+            category="Masani et al.: simulation",
+        ),
+        pdf=f"{MASANI_SIM_DIR}/figures/fig4.pdf",
+    log:
+        "logs/masani2014/simulation/fig4.log",
+    conda:
+        QUIETSTANCE_ENV
+    params:
+        dpi=int(MASANI_SIM["plot"]["dpi"]),
+    script:
+        "../scripts/masani2014_fig4.py"
+
+
+rule masani2014_fig5:
+    input:
+        simulations=rules.masani2014_rms.output.simulations,
+        contributions=rules.masani2014_stats.output.contributions,
+        friedman=rules.masani2014_stats.output.friedman,
+        wilcoxon=rules.masani2014_stats.output.wilcoxon,
+        order=rules.masani2014_stats.output.order,
+        correlations=rules.masani2014_stats.output.correlations,
+        series=rules.masani2014_example.output.series,
+    output:
+        png=report(
+            f"{MASANI_SIM_DIR}/figures/fig5.png",
+            caption="../report/masani2014_fig5.rst",
+            category="Masani et al.: simulation",
+        ),
+        pdf=f"{MASANI_SIM_DIR}/figures/fig5.pdf",
+    log:
+        "logs/masani2014/simulation/fig5.log",
+    conda:
+        QUIETSTANCE_ENV
+    params:
+        sd=masani_noise_sd(),
+        dpi=int(MASANI_SIM["plot"]["dpi"]),
+    script:
+        "../scripts/masani2014_fig5.py"
+
+
+rule masani2014_fig_screening:
+    input:
+        screening=rules.masani2014_screen.output.screening,
+    output:
+        png=report(
+            f"{MASANI_SIM_DIR}/figures/screening.png",
+            caption="../report/masani2014_screening.rst",
+            category="Masani et al.: simulation",
+        ),
+        pdf=f"{MASANI_SIM_DIR}/figures/screening.pdf",
+    log:
+        "logs/masani2014/simulation/fig_screening.log",
+    conda:
+        QUIETSTANCE_ENV
+    params:
+        reading=MASANI_SIM["screening"]["gain_margin_reading"],
+        dpi=int(MASANI_SIM["plot"]["dpi"]),
+    script:
+        "../scripts/masani2014_fig_screening.py"
+
+
+rule masani2014_fig_sway:
+    input:
+        series=rules.masani2014_example.output.series,
+    output:
+        png=report(
+            f"{MASANI_SIM_DIR}/figures/sway.png",
+            caption="../report/masani2014_sway.rst",
+            category="Masani et al.: simulation",
+        ),
+        pdf=f"{MASANI_SIM_DIR}/figures/sway.pdf",
+    log:
+        "logs/masani2014/simulation/fig_sway.log",
+    conda:
+        QUIETSTANCE_ENV
+    params:
+        sd=masani_noise_sd(),
+        dpi=int(MASANI_SIM["plot"]["dpi"]),
+    script:
+        "../scripts/masani2014_fig_sway.py"
+
+
+rule masani2014_fig_sensitivity:
+    input:
+        sensitivity=rules.masani2014_sensitivity.output.sensitivity,
+    output:
+        png=report(
+            f"{MASANI_SIM_DIR}/figures/sensitivity.png",
+            caption="../report/masani2014_sensitivity.rst",
+            category="Masani et al.: simulation",
+        ),
+        pdf=f"{MASANI_SIM_DIR}/figures/sensitivity.pdf",
+    log:
+        "logs/masani2014/simulation/fig_sensitivity.log",
+    conda:
+        QUIETSTANCE_ENV
+    params:
+        dpi=int(MASANI_SIM["plot"]["dpi"]),
+    script:
+        "../scripts/masani2014_fig_sensitivity.py"

@@ -1,0 +1,13 @@
+"""Masani et al. Fig. 4 from the simulation tables."""
+
+import pandas as pd
+
+from quietstance.figures import masani2014_fig4
+from quietstance.io import save_figure, setup_logging
+
+log = setup_logging(snakemake.log[0])
+fig = masani2014_fig4(
+    pd.read_csv(snakemake.input.simulations), pd.read_csv(snakemake.input.correlations)
+)
+save_figure(fig, [snakemake.output.png, snakemake.output.pdf], dpi=snakemake.params.dpi)
+log.info("wrote %s", snakemake.output.png)
