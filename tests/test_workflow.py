@@ -14,6 +14,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 import yaml
@@ -21,12 +22,6 @@ import yaml
 REPO = Path(__file__).resolve().parents[1]
 SMALL = REPO / "tests" / "data" / "small_config.yaml"
 SCALAR = Path("results/lee2021/scalar")
-SCALAR_TABLES = [
-    "fig1_estimates.csv",
-    "fig1_error_summary.csv",
-    "fig2_estimates.csv",
-    "fig2_abs_error_summary.csv",
-]
 
 pytestmark = pytest.mark.workflow
 
@@ -66,10 +61,16 @@ def planned_rules(proc: subprocess.CompletedProcess) -> set[str]:
     return set(re.findall(r"^(?:local)?rule (\w+):", text, flags=re.MULTILINE))
 
 
+MASANI = Path("results/masani2014/simulation")
+
+
 def table_hashes(workdir: Path) -> dict[str, str]:
+    """SHA-256 of every table the workflow writes (chunk files aside)."""
+    paths = sorted((workdir / "results").rglob("*.csv"))
     return {
-        name: hashlib.sha256((workdir / SCALAR / "tables" / name).read_bytes()).hexdigest()
-        for name in SCALAR_TABLES
+        str(p.relative_to(workdir)): hashlib.sha256(p.read_bytes()).hexdigest()
+        for p in paths
+        if "chunks" not in p.relative_to(workdir).parts
     }
 
 
@@ -107,6 +108,39 @@ def test_outputs_exist_and_are_sane(small_run):
     assert re.search(r"\d+/\d+ iterations", log), "no progress in the simulation log"
     for rule in ("fig1_simulate", "fig2_simulate"):
         assert (small_run / f"benchmarks/lee2021/scalar/{rule}.tsv").exists()
+
+
+def test_masani_outputs_exist_and_are_sane(small_run):
+    for fig in ("fig4", "fig5", "screening", "sway", "sensitivity"):
+        assert (small_run / MASANI / "figures" / f"{fig}.png").read_bytes().startswith(b"\x89PNG")
+    screening = pd.read_csv(small_run / MASANI / "tables" / "screening.csv")
+    cfg = small_config()["masani2014"]["simulation"]
+    grid = cfg["grid"]
+    n_grid = len(cfg["pendulums"]) * np.prod([len(v) for v in grid.values()])
+    assert len(screening) == n_grid
+    plan = pd.read_csv(small_run / MASANI / "tables" / "simulation_plan.csv")
+    sims = pd.read_csv(small_run / MASANI / "tables" / "simulations.csv")
+    assert len(plan) == screening["accepted_upper"].sum() * 2  # two noise settings
+    assert list(sims["sim_id"]) == list(plan["sim_id"])
+    assert (sims["com_disp_rms_mm"] > 0).all()
+    fig4 = pd.read_csv(small_run / MASANI / "tables" / "fig4_correlations.csv")
+    assert len(fig4) == 3 and fig4["r"].between(-1, 1).all()
+    sens = pd.read_csv(small_run / MASANI / "tables" / "sensitivity.csv")
+    assert len(sens) == len(cfg["sensitivity"]["scales"]) ** 3
+    log = (small_run / "logs/masani2014/simulation/simulate_0.log").read_text()
+    assert re.search(r"\d+/\d+ systems", log), "no progress in the simulation log"
+
+
+def test_masani_tables_do_not_depend_on_the_number_of_chunks(small_run, tmp_path):
+    workdir = tmp_path / "three"
+    shutil.copytree(small_run, workdir, symlinks=True)
+    cfg = small_config()
+    cfg["masani2014"]["simulation"]["run"]["chunks"] = 3
+    make_workdir(workdir, cfg)
+    proc = snakemake(workdir, "-n")
+    assert "masani2014_screen" not in planned_rules(proc)
+    snakemake(workdir, "-j2")
+    assert table_hashes(workdir) == table_hashes(small_run)
 
 
 def test_nothing_to_do_after_a_full_run(small_run):
@@ -154,8 +188,40 @@ def test_tables_identical_at_j1_and_j2(small_run, tmp_path):
             lambda c: c["lee2021"]["scalar"].update(chunk_iterations=1),
             set(),
         ),
+        (
+            lambda c: c["masani2014"]["simulation"]["noise"]["sd"].update(n3=0.4),
+            {
+                "masani2014_rms",
+                "masani2014_stats",
+                "masani2014_sensitivity",
+                "masani2014_fig4",
+                "masani2014_fig5",
+                "masani2014_fig_sway",
+                "masani2014_fig_sensitivity",
+                "all",
+            },
+        ),
+        (
+            lambda c: c["masani2014"]["simulation"]["plot"].update(dpi=72),
+            {
+                "masani2014_fig4",
+                "masani2014_fig5",
+                "masani2014_fig_sway",
+                "masani2014_fig_sensitivity",
+                "masani2014_fig_screening",
+                "all",
+            },
+        ),
     ],
-    ids=["fig2-m-list", "fig1-sigma-r", "dpi", "fig1-clip", "chunk-size"],
+    ids=[
+        "fig2-m-list",
+        "fig1-sigma-r",
+        "dpi",
+        "fig1-clip",
+        "chunk-size",
+        "masani-noise-sd",
+        "masani-dpi",
+    ],
 )
 def test_a_config_edit_reruns_only_what_it_feeds(small_run, tmp_path, edit, expected):
     workdir = tmp_path / "edited"
@@ -204,6 +270,21 @@ def _bad(path: str, value=None, delete: bool = False) -> dict:
             "Additional properties",
         ),
         (_bad("lee2021.scalar.n_samples", 5), "lee2021.scalar.n_samples", "at least"),
+        (
+            _bad("masani2014.simulation.run.dt", 0.003),
+            "masani2014.simulation.run.dt",
+            "whole number",
+        ),
+        (
+            _bad("masani2014.simulation.example.kd", 150),
+            "masani2014.simulation.example.kd",
+            "not in the grid",
+        ),
+        (
+            _bad("masani2014.simulation.noise.design", "random"),
+            "masani2014.simulation.noise.design",
+            "is not one of",
+        ),
     ],
     ids=[
         "negative-N",
@@ -215,6 +296,9 @@ def _bad(path: str, value=None, delete: bool = False) -> dict:
         "wrong-type",
         "unknown-key",
         "N-too-short",
+        "dt-not-dividing-tau",
+        "example-off-grid",
+        "bad-enum",
     ],
 )
 def test_bad_config_stops_before_any_job_naming_the_key(tmp_path, cfg, key, words):

@@ -1,0 +1,190 @@
+"""The Nyquist screen against independent counts: closed-loop poles of a high-order Pade
+model and python-control's nyquist_response; and simulations of accepted and rejected
+configurations."""
+
+from __future__ import annotations
+
+import warnings
+
+import control as ct
+import numpy as np
+import pytest
+
+from quietstance.loop import LoopGains, closed_loop_noise_responses, loop_gain
+from quietstance.posturography import Differentiator
+from quietstance.screening import build_grid, gains_from_table, screen
+from quietstance.simulate import BatchSystems, simulate_batch
+
+PENDULUMS = [
+    {"name": "average", "h": 0.846, "m": 59.2, "inertia": 55.2},
+    {"name": "largest", "h": 0.896, "m": 68.8, "inertia": 69.0},
+    {"name": "smallest", "h": 0.797, "m": 49.6, "inertia": 41.3},
+]
+GRID = dict(
+    kp=[0, 100, 200, 300, 400, 500],
+    ki=[0, 100, 200, 300],
+    kd=[0, 100, 200, 300],
+    k=list(range(0, 1001, 100)),
+    inv_omega_n=[0.1, 0.15, 0.2],
+)
+
+
+@pytest.fixture(scope="module")
+def screened():
+    grid = build_grid(PENDULUMS, **GRID)
+    verdicts = screen(gains_from_table(grid, 5.0, 0.08, np.inf))
+    return grid.join(verdicts)
+
+
+def _pade_loop(row, order=10, derivative_n=np.inf):
+    s = ct.tf("s")
+    num, den = ct.pade(0.08, order)
+    delay = ct.tf(num, den)
+    wn = 1.0 / row["inv_omega_n"]
+    d = s if np.isinf(derivative_n) else derivative_n * s / (s + derivative_n)
+    pid = row["kp"] + row["kd"] * d + (row["ki"] / s if row["ki"] > 0 else 0)
+    mgh = row["m"] * 9.81 * row["h"]
+    return (pid * delay * wn**2 / (s + wn) ** 2 + row["k"] + 5.0 * s) / (
+        row["inertia"] * s**2 - mgh
+    )
+
+
+def test_whole_grid_has_the_expected_size(screened):
+    assert len(screened) == 3 * 6 * 4 * 4 * 11 * 3
+    # no Kd = 0 configuration is accepted under either reading (the delay needs Kd)
+    assert not screened.loc[screened["kd"] == 0, "accepted_upper"].any()
+    # accepted implies stable, and the 'both' reading is the stricter one
+    assert (screened["accepted_both"] <= screened["accepted_upper"]).all()
+    assert (screened["accepted_upper"] <= screened["stable"]).all()
+
+
+def test_verdicts_agree_with_pade_poles_and_nyquist_response(screened):
+    sample = screened.sample(500, random_state=2014)
+    disagreements = []
+    for _, row in sample.iterrows():
+        loop = _pade_loop(row)
+        closed = ct.feedback(loop, 1)
+        poles_stable = bool(np.all(closed.poles().real < 0))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            count = ct.nyquist_response(loop).count
+        open_rhp = int(np.sum(loop.poles().real > 1e-9))
+        nyquist_stable = count + open_rhp == 0
+        if not (poles_stable == nyquist_stable == bool(row["stable"])):
+            disagreements.append((row.to_dict(), poles_stable, nyquist_stable))
+    assert sample["stable"].sum() > 50 and (~sample["stable"]).sum() > 50
+    assert disagreements == []
+
+
+def test_filtered_derivative_is_screened_with_its_own_loop():
+    row = {
+        "kp": 100.0,
+        "ki": 100.0,
+        "kd": 200.0,
+        "k": 600.0,
+        "inv_omega_n": 0.1,
+        "m": 59.2,
+        "h": 0.846,
+        "inertia": 55.2,
+    }
+    for n in (20.0, 100.0):
+        g = LoopGains(
+            kp=[100.0],
+            ki=[100.0],
+            kd=[200.0],
+            k=[600.0],
+            b=5.0,
+            tau=0.08,
+            inv_omega_n=[0.1],
+            mgh=[59.2 * 9.81 * 0.846],
+            inertia=[55.2],
+            derivative_n=n,
+        )
+        verdict = bool(screen(g)["stable"].iloc[0])
+        closed = ct.feedback(_pade_loop(row, derivative_n=n), 1)
+        assert verdict == bool(np.all(closed.poles().real < 0))
+
+
+def test_exact_frequency_response_matches_the_pade_model_at_low_frequency():
+    row = {
+        "kp": 300.0,
+        "ki": 200.0,
+        "kd": 100.0,
+        "k": 700.0,
+        "inv_omega_n": 0.15,
+        "m": 68.8,
+        "h": 0.896,
+        "inertia": 69.0,
+    }
+    g = LoopGains(
+        kp=300.0,
+        ki=200.0,
+        kd=100.0,
+        k=700.0,
+        b=5.0,
+        tau=0.08,
+        inv_omega_n=0.15,
+        mgh=68.8 * 9.81 * 0.896,
+        inertia=69.0,
+    )
+    w = np.logspace(-2, 1.5, 50)
+    exact = loop_gain(g, 1j * w)
+    pade = _pade_loop(row, order=10)(1j * w)
+    np.testing.assert_allclose(exact, pade, rtol=1e-6)
+
+
+def test_closed_loop_responses_satisfy_the_loop_equations():
+    g = LoopGains(
+        kp=100.0,
+        ki=100.0,
+        kd=200.0,
+        k=600.0,
+        b=5.0,
+        tau=0.08,
+        inv_omega_n=0.1,
+        mgh=491.3,
+        inertia=55.2,
+    )
+    s = 1j * np.logspace(-2, 2, 30)
+    h = closed_loop_noise_responses(g, s)
+    # theta = -(L (I s^2 - mgh))^-1 ... : check 1 + L = Delta / (I s^2 - mgh) via n3
+    plant_den = 55.2 * s**2 - 491.3
+    np.testing.assert_allclose(h["theta_n3"] * plant_den * (1 + loop_gain(g, s)), -1.0, rtol=1e-10)
+    np.testing.assert_allclose(h["torque_n2"], -plant_den * h["theta_n2"], rtol=1e-12)
+
+
+def test_rejected_unstable_configurations_diverge_and_accepted_stay_bounded(screened):
+    unstable = screened[~screened["stable"] & (screened["kd"] > 0)].sample(3, random_state=1)
+    accepted = screened[screened["accepted_upper"]].sample(3, random_state=1)
+    rows = [*unstable.to_dict("records"), *accepted.to_dict("records")]
+    n = len(rows)
+    systems = BatchSystems(
+        **{
+            key: np.array([r[key] for r in rows], float)
+            for key in ("h", "m", "inertia", "kp", "ki", "kd", "k", "inv_omega_n")
+        },
+        b=np.full(n, 5.0),
+        tau=np.full(n, 0.08),
+        derivative_n=np.full(n, np.inf),
+    )
+
+    def com_variance(duration):
+        res = simulate_batch(
+            systems,
+            np.tile([5.0, 5.0, 0.025], (n, 1)),
+            keys=[(i,) for i in range(n)],
+            seed=3,
+            dt=0.001,
+            duration=duration,
+            transient=0.0,
+            differentiator=Differentiator(),
+        )
+        return res.cov[:, 1, [0, 1, 2], [0, 1, 2]].sum(axis=-1)  # m^2 per unit noises
+
+    # the same realisation over 60 s and over 120 s: a diverging loop's variance grows
+    # by orders of magnitude, a stable loop's stays of the same size
+    v60, v120 = com_variance(60.0), com_variance(120.0)
+    with np.errstate(invalid="ignore", over="ignore"):
+        growth = v120 / v60
+    assert np.all(np.isfinite(v120[3:])) and np.all(growth[3:] < 3.0), growth
+    assert np.all(~np.isfinite(growth[:3]) | (growth[:3] > 10.0)), growth

@@ -1,0 +1,295 @@
+"""The batched simulator against the frequency-domain prediction, itself at half the
+step, itself in other batches, and the linear decomposition of the torque."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+from scipy.signal import lfilter
+
+from quietstance.loop import LoopGains, closed_loop_noise_responses
+from quietstance.posturography import Differentiator
+from quietstance.rng import make_rng
+from quietstance.simulate import (
+    QUANTITIES,
+    SOURCES,
+    BatchSystems,
+    mix_rms,
+    noise_settings,
+    ou_from_innovations,
+    ou_innovations,
+    run_plan,
+    simulate_batch,
+    simulation_plan,
+)
+
+CONFIGS = [  # accepted configurations of the Appendix 2 grid
+    {
+        "h": 0.846,
+        "m": 59.2,
+        "inertia": 55.2,
+        "kp": 100,
+        "ki": 100,
+        "kd": 200,
+        "k": 600,
+        "inv_omega_n": 0.1,
+    },
+    {
+        "h": 0.896,
+        "m": 68.8,
+        "inertia": 69.0,
+        "kp": 0,
+        "ki": 0,
+        "kd": 300,
+        "k": 900,
+        "inv_omega_n": 0.1,
+    },
+    {
+        "h": 0.797,
+        "m": 49.6,
+        "inertia": 41.3,
+        "kp": 100,
+        "ki": 300,
+        "kd": 200,
+        "k": 400,
+        "inv_omega_n": 0.1,
+    },
+]
+TAUS = np.array([5.0, 5.0, 0.025])
+
+
+def _systems(configs, copies=1):
+    rows = [c for c in configs for _ in range(copies)]
+    n = len(rows)
+    return BatchSystems(
+        **{
+            k: np.array([r[k] for r in rows], float)
+            for k in ("h", "m", "inertia", "kp", "ki", "kd", "k", "inv_omega_n")
+        },
+        b=np.full(n, 5.0),
+        tau=np.full(n, 0.08),
+        derivative_n=np.full(n, np.inf),
+    )
+
+
+def _predicted_variance(cfg, source, quantity, tc, window):
+    """E[mean-removed variance over the window] from the exact closed-loop response."""
+    g = LoopGains(
+        kp=cfg["kp"],
+        ki=cfg["ki"],
+        kd=cfg["kd"],
+        k=cfg["k"],
+        b=5.0,
+        tau=0.08,
+        inv_omega_n=cfg["inv_omega_n"],
+        mgh=cfg["m"] * 9.81 * cfg["h"],
+        inertia=cfg["inertia"],
+    )
+    w = np.linspace(1e-5, 600.0, 600_001)
+    h = closed_loop_noise_responses(g, 1j * w)
+    key, scale = {"com": ("theta", cfg["h"]), "cop": ("torque", 1 / (cfg["m"] * 9.81))}[quantity]
+    spectrum = 2 * tc / (1 + (w * tc) ** 2)  # unit-variance OU, two-sided, per rad/s
+    window_factor = 1 - np.sinc(w * window / (2 * np.pi)) ** 2  # mean removal
+    return (
+        np.trapezoid(np.abs(h[f"{key}_{source}"]) ** 2 * spectrum * window_factor, w)
+        / np.pi
+        * scale**2
+    )
+
+
+@pytest.mark.parametrize("index", range(len(CONFIGS)))
+def test_com_and_cop_rms_match_the_frequency_domain_prediction(index):
+    cfg = CONFIGS[index]
+    copies, duration = 48, 150.0
+    res = simulate_batch(
+        _systems([cfg], copies),
+        np.tile(TAUS, (copies, 1)),
+        keys=[(index, i) for i in range(copies)],
+        seed=5,
+        dt=0.001,
+        duration=duration,
+        transient=20.0,
+        differentiator=Differentiator(),
+    )
+    for quantity in ("com", "cop"):
+        q = list(QUANTITIES).index(quantity)
+        for si, source in enumerate(SOURCES):
+            simulated = res.cov[:, q, si, si].mean()
+            predicted = _predicted_variance(cfg, source, quantity, TAUS[si], duration)
+            assert np.sqrt(simulated / predicted) == pytest.approx(1.0, abs=0.05), (
+                quantity,
+                source,
+            )
+
+
+def test_rms_values_do_not_depend_on_the_time_step():
+    # the same noise paths at 0.5 ms and, subsampled, at 1 ms (an exact OU path at 1 ms)
+    cfg = CONFIGS[0]
+    copies, duration, transient = 4, 150.0, 20.0
+    n_fine = int((duration + transient) / 0.0005)
+    fine, coarse = [], []
+    for i in range(copies):
+        xi = make_rng(9, "dt", i).standard_normal((n_fine + 2, 3))
+        values = np.empty_like(xi)
+        a = np.exp(-0.0005 / TAUS)
+        for s in range(3):
+            values[:, s], _ = lfilter(
+                [np.sqrt(1 - a[s] ** 2)],
+                [1, -a[s]],
+                xi[:, s],
+                zi=[a[s] * xi[0, s] / np.sqrt(1 - a[s] ** 2)],
+            )
+        fine.append(values[1:])
+        coarse.append(values[::2][: n_fine // 2 + 1])
+    results = []
+    for dt, noise in ((0.0005, fine), (0.001, coarse)):
+        results.append(
+            simulate_batch(
+                _systems([cfg], copies),
+                noise_values=noise,
+                dt=dt,
+                duration=duration,
+                transient=transient,
+                differentiator=Differentiator(),
+            )
+        )
+    diag = [r.cov[:, :, [0, 1, 2], [0, 1, 2]] for r in results]  # (copies, Q, 3)
+    ratio = np.sqrt(diag[1].mean(axis=0) / diag[0].mean(axis=0))
+    for qi, q in enumerate(QUANTITIES):
+        for si, s in enumerate(SOURCES):
+            if q in ("ki_term",) or diag[0][:, qi, si].mean() == 0:
+                continue
+            assert ratio[qi, si] == pytest.approx(1.0, abs=0.02), (q, s)
+
+
+def test_results_do_not_depend_on_the_batch():
+    systems = _systems(CONFIGS)
+    keys = [(1,), (2,), (3,)]
+    whole = simulate_batch(
+        systems,
+        np.tile(TAUS, (3, 1)),
+        keys=keys,
+        seed=4,
+        dt=0.001,
+        duration=5.0,
+        transient=1.0,
+        differentiator=Differentiator(),
+    )
+    for i in range(3):
+        one = simulate_batch(
+            systems.take(np.array([i])),
+            TAUS[None],
+            keys=[keys[i]],
+            seed=4,
+            dt=0.001,
+            duration=5.0,
+            transient=1.0,
+            differentiator=Differentiator(),
+        )
+        np.testing.assert_array_equal(one.cov[0], whole.cov[i])
+
+
+def test_kernel_noise_is_the_exact_ou_recursion():
+    xi = ou_innovations(make_rng(1, "ou"), 2000)
+    values = ou_from_innovations(xi, TAUS, 0.001)
+    a = np.exp(-0.001 / TAUS)
+    np.testing.assert_allclose(values[1:], a * values[:-1] + np.sqrt(1 - a**2) * xi[1:])
+    # driving the kernel with these values (pass-through) equals the seeded run
+    systems = _systems(CONFIGS[:1])
+    rng_run = simulate_batch(
+        systems,
+        TAUS[None],
+        keys=[(7,)],
+        seed=2,
+        dt=0.001,
+        duration=1.5,
+        transient=0.5,
+        differentiator=Differentiator(),
+    )
+    xi = ou_innovations(make_rng(2, "masani2014_sim", 7), 2000)
+    given = simulate_batch(
+        systems,
+        noise_values=[ou_from_innovations(xi, TAUS, 0.001)],
+        dt=0.001,
+        duration=1.5,
+        transient=0.5,
+        differentiator=Differentiator(),
+    )
+    np.testing.assert_allclose(given.cov, rng_run.cov, rtol=1e-9, atol=1e-30)
+
+
+def _plan():
+    accepted = pd.DataFrame([{**c, "pendulum": f"p{i}"} for i, c in enumerate(CONFIGS)])
+    settings = noise_settings({"n1": [5.0], "n2": [5.0], "n3": [0.025]}, "levels")
+    return simulation_plan(accepted, settings)
+
+
+def test_torque_derivative_decomposes_into_the_terms_of_eq_4prime():
+    plan = _plan()
+    _, ex = run_plan(
+        plan.iloc[:1],
+        b=5.0,
+        tau=0.08,
+        derivative_n=np.inf,
+        seed=1,
+        dt=0.001,
+        duration=10.0,
+        transient=2.0,
+        differentiator=Differentiator(),
+        example_sim_ids=[0],
+        example_window=10.0,
+    )
+    # with the sensory noise n1 alone, dTQ/dt = Kp + Ki + Kd + K + B terms exactly
+    terms = sum(ex[f"{t}_term__n1"] for t in ("kp", "ki", "kd", "k", "b"))
+    np.testing.assert_allclose(terms, ex["torque_deriv__n1"], rtol=1e-7, atol=1e-9)
+    # COP = T/(m g) and COM acceleration follow the equation of motion (Eq. A.1)
+    mgh = 59.2 * 9.81 * 0.846
+    acc = 0.846 * (mgh * ex["com__n2"] / 0.846 - ex["cop__n2"] * 59.2 * 9.81) / 55.2
+    np.testing.assert_allclose(ex["com_acc__n2"], acc, rtol=1e-9, atol=1e-15)
+
+
+def test_mixed_rms_equals_the_rms_of_the_mixed_series():
+    plan = _plan()
+    cov, ex = run_plan(
+        plan.iloc[:1],
+        b=5.0,
+        tau=0.08,
+        derivative_n=np.inf,
+        seed=1,
+        dt=0.001,
+        duration=10.0,
+        transient=2.0,
+        differentiator=Differentiator(),
+        example_sim_ids=[0],
+        example_window=10.0,
+    )
+    sd = [0.004, 3.0, 0.5]
+    rms = mix_rms(cov, sd).iloc[0]
+    series = sum(s * ex[f"cop_vel__{src}"] for s, src in zip(sd, SOURCES, strict=True))
+    assert rms["cop_vel_rms_mm_s"] == pytest.approx(1e3 * series.std(ddof=0), rel=1e-9)
+    series = sum(s * ex[f"com__{src}"] for s, src in zip(sd, SOURCES, strict=True))
+    assert rms["com_disp_rms_mm"] == pytest.approx(1e3 * series.std(ddof=0), rel=1e-9)
+
+
+def test_plan_and_noise_designs():
+    tcs = {"n1": [5.0, 100.0, 200.0], "n2": [5.0, 100.0, 200.0], "n3": [0.025, 0.25, 0.5]}
+    assert noise_settings(tcs, "levels").shape == (3, 3)
+    assert noise_settings(tcs, "factorial").shape == (27, 3)
+    with pytest.raises(ValueError, match="levels"):
+        noise_settings({"n1": [1.0], "n2": [1.0, 2.0], "n3": [1.0]}, "levels")
+    plan = _plan()
+    assert list(plan["sim_id"]) == [0, 1, 2]
+
+
+def test_bad_time_step_is_refused():
+    with pytest.raises(ValueError, match="tau / dt"):
+        simulate_batch(
+            _systems(CONFIGS[:1]),
+            TAUS[None],
+            keys=[(1,)],
+            dt=0.003,
+            duration=1.0,
+            transient=0.0,
+            differentiator=Differentiator(),
+        )
