@@ -1,9 +1,10 @@
 """Batched time-domain simulation of the Masani et al. 2014 loop (Fig. 1).
 
 The time loop is a compiled kernel (Numba): the batch benchmark
-(benchmarks/masani2014_simulator.py) showed that a numpy loop over time, vectorised over
+(bench/masani2014_simulator.py) showed that a numpy loop over time, vectorised over
 the batch, stays near 15x the python-control baseline, short of the 50x target, because
-the per-sample analysis (channel filters, differentiators, covariances) dominates. The
+the per-sample analysis (channel filters, differentiators, covariances) dominates (an
+earlier numpy version reached about 11x). The
 linear loop is discretised exactly for inputs held over each step (zero-order hold):
 
 * the continuous part -- pendulum, integrator of the PID, NMS filter (and the derivative
