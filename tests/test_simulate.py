@@ -59,7 +59,7 @@ CONFIGS = [  # accepted configurations of the Appendix 2 grid
 TAUS = np.array([5.0, 5.0, 0.025])
 
 
-def _systems(configs, copies=1):
+def _systems(configs, copies=1, derivative_n=np.inf):
     rows = [c for c in configs for _ in range(copies)]
     n = len(rows)
     return BatchSystems(
@@ -69,11 +69,11 @@ def _systems(configs, copies=1):
         },
         b=np.full(n, 5.0),
         tau=np.full(n, 0.08),
-        derivative_n=np.full(n, np.inf),
+        derivative_n=np.full(n, derivative_n),
     )
 
 
-def _predicted_variance(cfg, source, quantity, tc, window):
+def _predicted_variance(cfg, source, quantity, tc, window, derivative_n=np.inf):
     """E[mean-removed variance over the window] from the exact closed-loop response."""
     g = LoopGains(
         kp=cfg["kp"],
@@ -85,6 +85,7 @@ def _predicted_variance(cfg, source, quantity, tc, window):
         inv_omega_n=cfg["inv_omega_n"],
         mgh=cfg["m"] * 9.81 * cfg["h"],
         inertia=cfg["inertia"],
+        derivative_n=derivative_n,
     )
     w = np.linspace(1e-5, 600.0, 600_001)
     h = closed_loop_noise_responses(g, 1j * w)
@@ -98,12 +99,14 @@ def _predicted_variance(cfg, source, quantity, tc, window):
     )
 
 
-@pytest.mark.parametrize("index", range(len(CONFIGS)))
-def test_com_and_cop_rms_match_the_frequency_domain_prediction(index):
+@pytest.mark.parametrize(
+    ("index", "derivative_n"), [(0, np.inf), (1, np.inf), (2, np.inf), (0, 100.0)]
+)
+def test_com_and_cop_rms_match_the_frequency_domain_prediction(index, derivative_n):
     cfg = CONFIGS[index]
     copies, duration = 48, 150.0
     res = simulate_batch(
-        _systems([cfg], copies),
+        _systems([cfg], copies, derivative_n),
         np.tile(TAUS, (copies, 1)),
         keys=[(index, i) for i in range(copies)],
         seed=5,
@@ -116,7 +119,7 @@ def test_com_and_cop_rms_match_the_frequency_domain_prediction(index):
         q = list(QUANTITIES).index(quantity)
         for si, source in enumerate(SOURCES):
             simulated = res.cov[:, q, si, si].mean()
-            predicted = _predicted_variance(cfg, source, quantity, TAUS[si], duration)
+            predicted = _predicted_variance(cfg, source, quantity, TAUS[si], duration, derivative_n)
             assert np.sqrt(simulated / predicted) == pytest.approx(1.0, abs=0.05), (
                 quantity,
                 source,

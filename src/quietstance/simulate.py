@@ -1,11 +1,10 @@
 """Batched time-domain simulation of the Masani et al. 2014 loop (Fig. 1).
 
-The time loop is a compiled kernel (Numba): the batch benchmark
-(bench/masani2014_simulator.py) showed that a numpy loop over time, vectorised over
-the batch, stays near 15x the python-control baseline, short of the 50x target, because
-the per-sample analysis (channel filters, differentiators, covariances) dominates (an
-earlier numpy version reached about 11x). The
-linear loop is discretised exactly for inputs held over each step (zero-order hold):
+The time loop is a compiled kernel (Numba): a numpy loop over time, vectorised over the
+batch, reached only about 11x the python-control baseline of
+bench/masani2014_simulator.py, short of the 50x target, because the per-sample analysis
+(channel filters, differentiators, covariances) dominates; the kernel reaches about 60x.
+The linear loop is discretised exactly for inputs held over each step (zero-order hold):
 
 * the continuous part -- pendulum, integrator of the PID, NMS filter (and the derivative
   filter when chosen) -- by the matrix exponential of the augmented [A B; 0 0] dt;
