@@ -36,14 +36,22 @@ N_SYSTEMS = int(sys.argv[1]) if len(sys.argv) > 1 else 24
 SECONDS = float(sys.argv[2]) if len(sys.argv) > 2 else 30.0
 DT, TAU, B = 0.001, 0.08, 5.0
 TAUS = np.array([5.0, 5.0, 0.025])
-PENDULUMS = [{"name": "average", "h": 0.846, "m": 59.2, "inertia": 55.2},
-             {"name": "largest", "h": 0.896, "m": 68.8, "inertia": 69.0},
-             {"name": "smallest", "h": 0.797, "m": 49.6, "inertia": 41.3}]
+PENDULUMS = [
+    {"name": "average", "h": 0.846, "m": 59.2, "inertia": 55.2},
+    {"name": "largest", "h": 0.896, "m": 68.8, "inertia": 69.0},
+    {"name": "smallest", "h": 0.797, "m": 49.6, "inertia": 41.3},
+]
 
 
 def accepted_sample(n: int):
-    grid = build_grid(PENDULUMS, [0, 100, 200, 300, 400, 500], [0, 100, 200, 300],
-                      [0, 100, 200, 300], list(range(0, 1001, 100)), [0.1, 0.15, 0.2])
+    grid = build_grid(
+        PENDULUMS,
+        [0, 100, 200, 300, 400, 500],
+        [0, 100, 200, 300],
+        [0, 100, 200, 300],
+        list(range(0, 1001, 100)),
+        [0.1, 0.15, 0.2],
+    )
     table = grid.join(screen(gains_from_table(grid, B, TAU, np.inf)))
     return table[table["accepted_upper"]].sample(n, random_state=0).reset_index(drop=True)
 
@@ -58,28 +66,47 @@ def baseline_models(row):
     pid = row["kp"] + row["kd"] * s + (row["ki"] / s if row["ki"] > 0 else 0)
     neural = pid * delay * nms
     delta = row["inertia"] * s**2 - row["m"] * 9.81 * row["h"] + neural + row["k"] + B * s
-    return [ct.ss(ct.minreal(-neural / delta, verbose=False)),
-            ct.ss(ct.minreal(-nms / delta, verbose=False)),
-            ct.ss(ct.minreal(-1 / delta, verbose=False))]
+    return [
+        ct.ss(ct.minreal(-neural / delta, verbose=False)),
+        ct.ss(ct.minreal(-nms / delta, verbose=False)),
+        ct.ss(ct.minreal(-1 / delta, verbose=False)),
+    ]
 
 
 def main() -> None:
     rows = accepted_sample(N_SYSTEMS)
     n_steps = int(round(SECONDS / DT))
-    noises = [ou_from_innovations(ou_innovations(make_rng(1, "bench", i), n_steps), TAUS, DT)
-              for i in range(N_SYSTEMS)]
+    noises = [
+        ou_from_innovations(ou_innovations(make_rng(1, "bench", i), n_steps), TAUS, DT)
+        for i in range(N_SYSTEMS)
+    ]
     systems = BatchSystems(
-        **{k: rows[k].to_numpy(float) for k in ("h", "m", "inertia", "kp", "ki", "kd", "k",
-                                                  "inv_omega_n")},
-        b=np.full(N_SYSTEMS, B), tau=np.full(N_SYSTEMS, TAU),
+        **{
+            k: rows[k].to_numpy(float)
+            for k in ("h", "m", "inertia", "kp", "ki", "kd", "k", "inv_omega_n")
+        },
+        b=np.full(N_SYSTEMS, B),
+        tau=np.full(N_SYSTEMS, TAU),
         derivative_n=np.full(N_SYSTEMS, np.inf),
     )
     # warm-up: compile the kernel (cached on disk afterwards) outside the timing
-    simulate_batch(systems.take(np.arange(1)), noise_values=[noises[0][:1001]], dt=DT,
-                   duration=0.9, transient=0.1, differentiator=Differentiator())
+    simulate_batch(
+        systems.take(np.arange(1)),
+        noise_values=[noises[0][:1001]],
+        dt=DT,
+        duration=0.9,
+        transient=0.1,
+        differentiator=Differentiator(),
+    )
     t0 = time.perf_counter()
-    ours = simulate_batch(systems, noise_values=noises, dt=DT, duration=SECONDS - 5.0,
-                          transient=5.0, differentiator=Differentiator())
+    ours = simulate_batch(
+        systems,
+        noise_values=noises,
+        dt=DT,
+        duration=SECONDS - 5.0,
+        transient=5.0,
+        differentiator=Differentiator(),
+    )
     t_ours = time.perf_counter() - t0
 
     t = np.arange(n_steps) * DT
@@ -91,22 +118,28 @@ def main() -> None:
             t0 = time.perf_counter()
             resp = ct.forced_response(models[src], t, noises[i][1:, src])
             t_base += time.perf_counter() - t0
-            theta = np.asarray(resp.outputs)[int(5.0 / DT):]
+            theta = np.asarray(resp.outputs)[int(5.0 / DT) :]
             base_var[i, src] = np.var(theta) * row["h"] ** 2
 
     sim_seconds = N_SYSTEMS * SECONDS  # each system with its three noise sources
     rate_ours, rate_base = sim_seconds / t_ours, sim_seconds / t_base
     print(f"{N_SYSTEMS} accepted systems x 3 noise sources, {SECONDS:g} s each, dt = {DT} s")
-    print(f"baseline (python-control forced_response, Pade(10), one at a time): "
-          f"{rate_base:10.1f} simulated s / wall s  ({t_base:.2f} s)")
-    print(f"quietstance simulate_batch (exact delay, derivatives, covariances):   "
-          f"{rate_ours:10.1f} simulated s / wall s  ({t_ours:.2f} s)")
+    print(
+        f"baseline (python-control forced_response, Pade(10), one at a time): "
+        f"{rate_base:10.1f} simulated s / wall s  ({t_base:.2f} s)"
+    )
+    print(
+        f"quietstance simulate_batch (exact delay, derivatives, covariances):   "
+        f"{rate_ours:10.1f} simulated s / wall s  ({t_ours:.2f} s)"
+    )
     print(f"ratio: {rate_ours / rate_base:.1f}x")
     com = list(QUANTITIES).index("com")
     ours_var = ours.cov[:, com, [0, 1, 2], [0, 1, 2]]
     ratio = np.sqrt(ours_var / base_var)
-    print(f"COM RMS ours / baseline, per noise source: median {np.median(ratio):.4f}, "
-          f"range {ratio.min():.4f} - {ratio.max():.4f}")
+    print(
+        f"COM RMS ours / baseline, per noise source: median {np.median(ratio):.4f}, "
+        f"range {ratio.min():.4f} - {ratio.max():.4f}"
+    )
 
 
 if __name__ == "__main__":
