@@ -44,6 +44,7 @@ masani2014:
       - {name: average, h: 0.846, m: 59.2, inertia: 55.2}
       - {name: largest, h: 0.896, m: 68.8, inertia: 69.0}
       - {name: smallest, h: 0.797, m: 49.6, inertia: 41.3}
+    g: 9.81
     b: 5.0
     tau: 0.08
     grid:
@@ -77,16 +78,15 @@ masani2014:
       duration: 150.0
       transient: 20.0
       chunks: 2
-    example:
-      pendulum: average
-      kp: 100
-      ki: 100
-      kd: 200
-      k: 600
-      inv_omega_n: 0.1
-      noise_setting: 1
+    examples:
+      configurations:
+        - {pendulum: average, kp: 100, ki: 100, kd: 200, k: 600, inv_omega_n: 0.1, noise_setting: 1}
+        - {pendulum: largest, kp: 0, ki: 0, kd: 300, k: 900, inv_omega_n: 0.1, noise_setting: 1}
+        - {pendulum: smallest, kp: 100, ki: 300, kd: 200, k: 400, inv_omega_n: 0.1, noise_setting: 1}
       window: 20.0
       stride: 5
+    stats:
+      alpha: 0.05
     sensitivity:
       scales: [0.25, 1.0, 4.0]
     plot:

@@ -102,16 +102,19 @@ def test_friedman_matches_the_rank_formula():
 
 def test_wilcoxon_bonferroni_and_order():
     df = _terms()
-    pairs = pairwise_wilcoxon(df)
+    pairs = pairwise_wilcoxon(df, 0.05)
     assert len(pairs) == 6
     np.testing.assert_allclose(pairs["p_bonferroni"], np.minimum(1, 6 * pairs["p_raw"]))
-    order, strict = dominance_order(df, pairs)
-    assert order == ["Kd", "K", "Ki", "B"] and strict
+    order, strict, top = dominance_order(df, pairs)
+    assert order == ["Kd", "K", "Ki", "B"] and strict and top
     # two indistinguishable columns break strictness
     noise = make_rng(5, "x").normal(0, 0.01, len(df))
     twin = df.assign(K2=df["K"] * (1 + noise))
-    _, strict2 = dominance_order(twin, pairwise_wilcoxon(twin))
-    assert not strict2
+    order2, strict2, top2 = dominance_order(twin, pairwise_wilcoxon(twin, 0.05))
+    assert not strict2 and top2  # K and K2 tie below Kd: Kd still dominates
+    rival = df.assign(Kd2=df["Kd"] * (1 + noise))
+    _, _, top3 = dominance_order(rival, pairwise_wilcoxon(rival, 0.05))
+    assert not top3  # Kd has a twin: it does not dominate
 
 
 def test_contributions_are_ratios():

@@ -8,6 +8,7 @@ import warnings
 
 import control as ct
 import numpy as np
+import pandas as pd
 import pytest
 
 from quietstance.loop import LoopGains, closed_loop_noise_responses, loop_gain
@@ -74,6 +75,42 @@ def test_verdicts_agree_with_pade_poles_and_nyquist_response(screened):
             disagreements.append((row.to_dict(), poles_stable, nyquist_stable))
     assert sample["stable"].sum() > 50 and (~sample["stable"]).sum() > 50
     assert disagreements == []
+
+
+def test_gain_margins_are_where_a_gain_change_destabilises(screened):
+    # scale the Pade loop by just under and just over each reported margin
+    sample = screened[screened["stable"]].sample(60, random_state=7)
+    for _, row in sample.iterrows():
+        loop = _pade_loop(row)
+
+        def stable_at(db, loop=loop):
+            closed = ct.feedback(loop * 10 ** (db / 20), 1)
+            return bool(np.all(closed.poles().real < 0))
+
+        upper, lower = row["min_upper_gain_margin_db"], row["max_lower_gain_margin_db"]
+        if np.isfinite(upper) and upper < 40:
+            assert stable_at(upper - 0.05) and not stable_at(upper + 0.05), row.to_dict()
+        if np.isfinite(lower) and lower > -40:
+            assert stable_at(lower + 0.05) and not stable_at(lower - 0.05), row.to_dict()
+
+
+def test_phase_margin_is_the_loop_delay_that_destabilises(screened):
+    # with one gain crossover omega_c, an extra delay of the whole loop rotates only that
+    # point's angle by omega_c * delta while |L| stays: the loop reaches -1 exactly when
+    # omega_c * delta = PM (PM > 0). Checked on the Pade model, independent of the screen.
+    sample = screened[
+        screened["stable"]
+        & (screened["n_gain_crossovers"] == 1)
+        & (screened["phase_margin_deg"] > 1.0)
+    ].sample(30, random_state=3)
+    for _, row in sample.iterrows():
+        delta = np.radians(row["phase_margin_deg"]) / row["phase_margin_omega_rad_s"]
+        verdicts = []
+        for factor in (0.95, 1.05):
+            num, den = ct.pade(factor * delta, 10)
+            closed = ct.feedback(_pade_loop(row) * ct.tf(num, den), 1)
+            verdicts.append(bool(np.all(closed.poles().real < 0)))
+        assert verdicts == [True, False], row.to_dict()
 
 
 def test_filtered_derivative_is_screened_with_its_own_loop():
@@ -153,7 +190,7 @@ def test_closed_loop_responses_satisfy_the_loop_equations():
     np.testing.assert_allclose(h["torque_n2"], -plant_den * h["theta_n2"], rtol=1e-12)
 
 
-def test_rejected_unstable_configurations_diverge_and_accepted_stay_bounded(screened):
+def test_unstable_configurations_diverge_and_accepted_ones_stay_bounded(screened):
     unstable = screened[~screened["stable"] & (screened["kd"] > 0)].sample(3, random_state=1)
     accepted = screened[screened["accepted_upper"]].sample(3, random_state=1)
     rows = [*unstable.to_dict("records"), *accepted.to_dict("records")]

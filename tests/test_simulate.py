@@ -126,6 +126,35 @@ def test_com_and_cop_rms_match_the_frequency_domain_prediction(index, derivative
             )
 
 
+def test_long_time_constants_match_the_prediction_with_the_window_correction():
+    # the middle noise setting of Appendix 2: n1, n2 with tc = 100 s (far from stationary
+    # averages over 150 s) and n3 with 0.25 s; many runs and the exact expectation of the
+    # mean-removed variance over the window
+    cfg, copies, duration = CONFIGS[0], 256, 150.0
+    taus = np.array([100.0, 100.0, 0.25])
+    res = simulate_batch(
+        _systems([cfg], copies),
+        np.tile(taus, (copies, 1)),
+        keys=[(99, i) for i in range(copies)],
+        seed=6,
+        dt=0.001,
+        duration=duration,
+        transient=20.0,
+        differentiator=Differentiator(),
+    )
+    for quantity in ("com", "cop"):
+        q = list(QUANTITIES).index(quantity)
+        for si, source in enumerate(SOURCES):
+            runs = res.cov[:, q, si, si]
+            rel_se = runs.std(ddof=1) / np.sqrt(copies) / runs.mean()
+            assert rel_se < 0.05  # the sampling error of the variance (2.5 % in RMS)
+            predicted = _predicted_variance(cfg, source, quantity, taus[si], duration)
+            assert np.sqrt(runs.mean() / predicted) == pytest.approx(1.0, abs=0.05), (
+                quantity,
+                source,
+            )
+
+
 def test_rms_values_do_not_depend_on_the_time_step():
     # the same noise paths at 0.5 ms and, subsampled, at 1 ms (an exact OU path at 1 ms)
     cfg = CONFIGS[0]
@@ -161,12 +190,12 @@ def test_rms_values_do_not_depend_on_the_time_step():
     ratio = np.sqrt(diag[1].mean(axis=0) / diag[0].mean(axis=0))
     for qi, q in enumerate(QUANTITIES):
         for si, s in enumerate(SOURCES):
-            if q in ("ki_term",) or diag[0][:, qi, si].mean() == 0:
+            if diag[0][:, qi, si].mean() == 0:
                 continue
             assert ratio[qi, si] == pytest.approx(1.0, abs=0.02), (q, s)
 
 
-def test_results_do_not_depend_on_the_batch():
+def test_a_result_depends_only_on_its_simulation_identity():
     systems = _systems(CONFIGS)
     keys = [(1,), (2,), (3,)]
     whole = simulate_batch(
@@ -193,11 +222,16 @@ def test_results_do_not_depend_on_the_batch():
         np.testing.assert_array_equal(one.cov[0], whole.cov[i])
 
 
-def test_kernel_noise_is_the_exact_ou_recursion():
+def test_kernel_noise_is_a_stationary_unit_ou_process():
+    xi = ou_innovations(make_rng(1, "ou"), 400_000)
+    values = ou_from_innovations(xi, np.array([0.05, 0.01, 0.2]), 0.001)
+    # unit stationary variance from the first sample on, and autocorrelation exp(-lag/tc)
+    assert np.var(values[:, 1]) == pytest.approx(1.0, abs=0.02)
+    for s, tc in enumerate((0.05, 0.01, 0.2)):
+        for lag in (5, 20):
+            r = np.corrcoef(values[:-lag, s], values[lag:, s])[0, 1]
+            assert r == pytest.approx(np.exp(-lag * 0.001 / tc), abs=0.02)
     xi = ou_innovations(make_rng(1, "ou"), 2000)
-    values = ou_from_innovations(xi, TAUS, 0.001)
-    a = np.exp(-0.001 / TAUS)
-    np.testing.assert_allclose(values[1:], a * values[:-1] + np.sqrt(1 - a**2) * xi[1:])
     # driving the kernel with these values (pass-through) equals the seeded run
     systems = _systems(CONFIGS[:1])
     rng_run = simulate_batch(
@@ -232,6 +266,7 @@ def test_torque_derivative_decomposes_into_the_terms_of_eq_4prime():
     plan = _plan()
     _, ex = run_plan(
         plan.iloc[:1],
+        g=9.81,
         b=5.0,
         tau=0.08,
         derivative_n=np.inf,
@@ -246,16 +281,43 @@ def test_torque_derivative_decomposes_into_the_terms_of_eq_4prime():
     # with the sensory noise n1 alone, dTQ/dt = Kp + Ki + Kd + K + B terms exactly
     terms = sum(ex[f"{t}_term__n1"] for t in ("kp", "ki", "kd", "k", "b"))
     np.testing.assert_allclose(terms, ex["torque_deriv__n1"], rtol=1e-7, atol=1e-9)
-    # COP = T/(m g) and COM acceleration follow the equation of motion (Eq. A.1)
-    mgh = 59.2 * 9.81 * 0.846
-    acc = 0.846 * (mgh * ex["com__n2"] / 0.846 - ex["cop__n2"] * 59.2 * 9.81) / 55.2
-    np.testing.assert_allclose(ex["com_acc__n2"], acc, rtol=1e-9, atol=1e-15)
+
+
+def test_kernel_derivatives_are_the_shared_differentiator():
+    plan = _plan()
+    _, ex = run_plan(
+        plan.iloc[:1],
+        g=9.81,
+        b=5.0,
+        tau=0.08,
+        derivative_n=np.inf,
+        seed=1,
+        dt=0.001,
+        duration=10.0,
+        transient=2.0,
+        differentiator=Differentiator(),
+        example_sim_ids=[0],
+        example_window=10.0,
+    )
+    d = Differentiator()
+    settled = slice(1000, None)  # the offline filter starts at the window; the kernel's
+    # started 2 s earlier: compare after its start-up has died away (1 s)
+    for rate, level in (("cop_vel", "cop"), ("com_vel", "com")):
+        for src in SOURCES:
+            offline = d(ex[f"{level}__{src}"].to_numpy(), 1000.0)
+            np.testing.assert_allclose(
+                ex[f"{rate}__{src}"].to_numpy()[settled],
+                offline[settled],
+                rtol=1e-6,
+                atol=1e-6 * np.abs(offline).max(),
+            )
 
 
 def test_mixed_rms_equals_the_rms_of_the_mixed_series():
     plan = _plan()
     cov, ex = run_plan(
         plan.iloc[:1],
+        g=9.81,
         b=5.0,
         tau=0.08,
         derivative_n=np.inf,

@@ -246,11 +246,14 @@ def masani2014_fig5(
     (box plots, Friedman p and the Wilcoxon-Bonferroni order), C RMS(dTQ/dt) against
     each term's RMS with r.
 
-    ``example`` holds the example simulation's per-source series (columns
-    ``<quantity>__n1`` ...), combined here with the noise SDs ``sd``.
+    ``example`` holds the example simulations' per-source series (columns
+    ``<quantity>__n1`` ...; the first example is drawn), combined here with the noise
+    SDs ``sd``.
     """
     from .simulate import SOURCES
 
+    if "example" in example.columns:
+        example = example[example["example"] == example["example"].min()]
     terms = ["Kp", "Ki", "Kd", "K", "B"]
     cols = {
         "Kp": "kp_term",
@@ -295,10 +298,18 @@ def masani2014_fig5(
     data = [contributions.loc[contributions["term"] == term, "contribution"] for term in terms]
     ax_b.boxplot(data, tick_labels=[f"{t}-term" for t in terms], showfliers=False)
     ax_b.set_ylabel("RMS(term) / RMS(dTQ/dt)")
+    strict = bool(order["strict"].iloc[0])
+    top = bool(order["dominant_significant"].iloc[0])
+    largest = order["largest_median"].iloc[0]
+    if strict:
+        verdict = "every pair differs, Wilcoxon-Bonferroni"
+    elif top:
+        verdict = f"{largest} above all others; not every pair differs"
+    else:
+        verdict = f"{largest} not significantly above every other term"
     ax_b.set_title(
-        f"B: Friedman {_p_text(float(friedman['p'].iloc[0]))}; "
-        f"order {order['order'].iloc[0]}"
-        f"{' (every pair p < 0.05, Bonferroni)' if order['strict'].iloc[0] else ''}",
+        f"B: Friedman {_p_text(float(friedman['p'].iloc[0]))}; medians "
+        f"{order['order'].iloc[0]} ({verdict})",
         fontsize=10,
         loc="left",
     )
@@ -387,8 +398,12 @@ def masani2014_screening(table: pd.DataFrame, reading: str) -> Figure:
 
 
 def masani2014_sway(example: pd.DataFrame, sd: list[float]) -> Figure:
-    """Example sway: COP and COM displacement, and COP and COM velocity, over time."""
+    """Example sway: COP and COM displacement, and COP and COM velocity, over time
+    (the first example configuration)."""
     from .simulate import SOURCES
+
+    if "example" in example.columns:
+        example = example[example["example"] == example["example"].min()]
 
     def mix(q: str) -> np.ndarray:
         return sum(
@@ -440,7 +455,8 @@ def masani2014_sensitivity(table: pd.DataFrame) -> Figure:
     axes[0].legend(fontsize=8, frameon=False)
     axes[0].set_title(
         f"acc > vel in {int(table['acc_beats_vel'].sum())} of {len(table)} mixes; Kd term "
-        f"dominant in {int(table['kd_dominant'].sum())} (grey: not dominant)",
+        f"largest in {int(table['kd_largest_median'].sum())}, significantly above all "
+        f"others in {int(table['kd_dominant'].sum())} (grey: not)",
         fontsize=10,
         loc="left",
     )

@@ -100,7 +100,10 @@ def screen(
     DataFrame, one row per configuration, with columns
         ``encirclements_cw`` (clockwise encirclements of -1 over the whole contour),
         ``stable`` (closed-loop stability, N = -1), ``n_gain_crossovers``,
-        ``min_abs_phase_margin_deg``, ``min_upper_gain_margin_db`` (inf if none),
+        ``min_abs_phase_margin_deg``, ``phase_margin_deg`` and
+        ``phase_margin_omega_rad_s`` (the signed margin, positive when added delay
+        moves the curve towards -1, and the frequency of that crossover),
+        ``min_upper_gain_margin_db`` (inf if none),
         ``max_lower_gain_margin_db`` (the lower margin closest to 0 dB, -inf if none,
         including the omega = 0 crossing when Ki = 0), ``accepted_upper`` and
         ``accepted_both`` (stable and both margins met under each gain reading).
@@ -170,6 +173,14 @@ def _screen_batch(gains: LoopGains, omega: np.ndarray, pm_req: float, gm_req: fl
     min_pm = np.full(n, np.inf)
     np.minimum.at(min_pm, gi, np.abs(pm))
     n_gc = np.bincount(gi, minlength=n)
+    # the signed margin and frequency of the crossover closest to -1
+    signed_pm = np.full(n, np.nan)
+    w_crit = np.full(n, np.nan)
+    if gi.size:
+        order = np.lexsort((np.abs(pm), gi))
+        first = order[np.r_[True, np.diff(gi[order]) != 0]]
+        signed_pm[gi[first]] = pm[first]
+        w_crit[gi[first]] = w_g[first]
 
     stable = cw == -1
     pm_ok = min_pm >= pm_req
@@ -181,6 +192,8 @@ def _screen_batch(gains: LoopGains, omega: np.ndarray, pm_req: float, gm_req: fl
             "stable": stable,
             "n_gain_crossovers": n_gc,
             "min_abs_phase_margin_deg": min_pm,
+            "phase_margin_deg": signed_pm,
+            "phase_margin_omega_rad_s": w_crit,
             "min_upper_gain_margin_db": min_upper,
             "max_lower_gain_margin_db": max_lower,
             "accepted_upper": stable & pm_ok & upper_ok,

@@ -25,8 +25,19 @@ simulation. And the decomposition of the torque into the channels of Eq. (4') is
 each channel's NMS output is the NMS filter (the same discrete filter) applied to that
 channel's delayed command.
 
-Memory is bounded by the batch and a block of ``block_steps`` samples: no time series
-of the whole batch is kept, only the series of a few example systems if asked for.
+Every rate quantity is the project's differentiator (:mod:`quietstance.posturography`)
+applied once to a signal the model gives exactly: COP velocity = D(T)/(m g), COM
+velocity = h D(theta), COM acceleration = h D(omega), COM jerk = D(h theta'') with
+theta'' = (m g h theta - T)/I (Eq. A.1), the torque derivative D(T) and each term of
+Eq. (4') = D(channel output), so that all are band-limited alike.
+
+"Exact" here means exact for inputs held over each step: the OU samples and the delayed
+neural command are treated as piecewise constant, which is equivalent to an extra
+half-step of delay (0.5 ms); RMS values at dt = 1 ms and 0.5 ms agree within 0.2 %.
+
+Memory is a few MB per system (its noise draws) plus the example series asked for: no
+time series of the whole batch is kept. The kernel runs the systems one after another
+(each from its own generator), so a result depends only on its simulation's identity.
 """
 
 from __future__ import annotations
@@ -299,8 +310,8 @@ def _run_system(
                 q[s, 1] = h * theta
                 q[s, 2] = der[2] / mg
                 q[s, 3] = h * der[0]
-                q[s, 4] = h * (mgh * theta - torque) / inertia
-                q[s, 5] = h * (mgh * der[0] - der[2]) / inertia
+                q[s, 4] = h * der[1]  # D(COM velocity h omega)
+                q[s, 5] = h * (mgh * der[0] - der[2]) / inertia  # D(h theta''), Eq. A.1
                 q[s, 6] = der[2]
                 q[s, 7] = der[3]
                 q[s, 8] = der[4]
@@ -573,9 +584,32 @@ def simulation_key(row) -> tuple[int, ...]:
     )
 
 
+def find_simulations(plan: pd.DataFrame, configurations: Sequence[dict]) -> list[int]:
+    """The sim_id of each configuration (pendulum, gains, 1/wn, noise_setting) in ``plan``.
+
+    Raises ValueError naming the configuration when it is not in the plan (not in the
+    grid, or not accepted by the screen).
+    """
+    ids = []
+    for i, cfg in enumerate(configurations):
+        match = (plan["pendulum"] == cfg["pendulum"]) & (
+            plan["noise_setting"] == cfg["noise_setting"]
+        )
+        for key in ("kp", "ki", "kd", "k", "inv_omega_n"):
+            match &= np.isclose(plan[key], float(cfg[key]))
+        if not match.any():
+            raise ValueError(
+                f"example configuration {i} ({cfg}) is not among the simulated ones: it was "
+                "not accepted by the screen; choose one from tables/simulation_plan.csv"
+            )
+        ids.append(int(plan.loc[match, "sim_id"].iloc[0]))
+    return ids
+
+
 def run_plan(
     plan: pd.DataFrame,
     *,
+    g: float,
     b: float,
     tau: float,
     derivative_n: float,
@@ -609,6 +643,7 @@ def run_plan(
         tau=np.full(n, float(tau)),
         inv_omega_n=plan["inv_omega_n"].to_numpy(float),
         derivative_n=np.full(n, float(derivative_n)),
+        g=float(g),
     )
     keys = [simulation_key(row) for _, row in plan.iterrows()]
     taus = plan[["tau_n1", "tau_n2", "tau_n3"]].to_numpy(float)

@@ -70,7 +70,7 @@ def friedman(wide: pd.DataFrame) -> dict[str, float]:
     }
 
 
-def pairwise_wilcoxon(wide: pd.DataFrame, alpha: float = 0.05) -> pd.DataFrame:
+def pairwise_wilcoxon(wide: pd.DataFrame, alpha: float) -> pd.DataFrame:
     """Wilcoxon signed-rank test for every pair of columns, Bonferroni-corrected.
 
     Returns one row per pair (``a``, ``b``) with the median of a - b, the statistic, the
@@ -96,16 +96,23 @@ def pairwise_wilcoxon(wide: pd.DataFrame, alpha: float = 0.05) -> pd.DataFrame:
     return out
 
 
-def dominance_order(wide: pd.DataFrame, pairs: pd.DataFrame) -> tuple[list[str], bool]:
-    """Order the columns by median (largest first); say whether every pair in that
-    order differs significantly (``pairs`` from :func:`pairwise_wilcoxon`) with the
-    larger median above. Returns (order, strict)."""
+def dominance_order(wide: pd.DataFrame, pairs: pd.DataFrame) -> tuple[list[str], bool, bool]:
+    """Order the columns by median (largest first) and test that order.
+
+    ``pairs`` comes from :func:`pairwise_wilcoxon`. Returns ``(order, strict,
+    top_significant)``: ``strict`` when every pair differs significantly with the larger
+    median above; ``top_significant`` when the first column is significantly above every
+    other one (the sense in which a term "dominates").
+    """
     order = list(wide.median().sort_values(ascending=False).index)
-    strict = True
-    for hi, lo in itertools.combinations(order, 2):
+
+    def above(hi: str, lo: str) -> bool:
         row = pairs[
             ((pairs["a"] == hi) & (pairs["b"] == lo)) | ((pairs["a"] == lo) & (pairs["b"] == hi))
         ].iloc[0]
         sign = row["median_a_minus_b"] if row["a"] == hi else -row["median_a_minus_b"]
-        strict &= bool(row["reject"]) and sign > 0
-    return order, strict
+        return bool(row["reject"]) and sign > 0
+
+    strict = all(above(hi, lo) for hi, lo in itertools.combinations(order, 2))
+    top = all(above(order[0], lo) for lo in order[1:])
+    return order, strict, top

@@ -46,12 +46,13 @@ def fig4(rms: pd.DataFrame) -> pd.DataFrame:
     return correlations(rms, FIG4_PAIRS)
 
 
-def fig5(rms: pd.DataFrame) -> dict[str, pd.DataFrame]:
+def fig5(rms: pd.DataFrame, alpha: float) -> dict[str, pd.DataFrame]:
     """Fig. 5B and 5C: contributions, Friedman, Wilcoxon-Bonferroni, order, correlations.
 
     Returns a dict of tables: ``contributions`` (long: sim_id, term, contribution),
-    ``friedman`` (one row), ``wilcoxon`` (one row per pair), ``order`` (one row: the
-    terms by median contribution and whether every pair differs in that order) and
+    ``friedman`` (one row), ``wilcoxon`` (one row per pair, Bonferroni at ``alpha``),
+    ``order`` (one row: the terms by median contribution, whether every pair differs in
+    that order, and whether the first is significantly above every other) and
     ``correlations`` (r of RMS(dTQ/dt) with each term's RMS).
     """
     wide = contributions(rms, TERMS, TOTAL)
@@ -59,15 +60,16 @@ def fig5(rms: pd.DataFrame) -> dict[str, pd.DataFrame]:
         id_vars="sim_id", var_name="term", value_name="contribution"
     )
     fr = pd.DataFrame([friedman(wide)])
-    pairs = pairwise_wilcoxon(wide)
-    order, strict = dominance_order(wide, pairs)
+    pairs = pairwise_wilcoxon(wide, alpha)
+    order, strict, top = dominance_order(wide, pairs)
     medians = wide.median()
     order_table = pd.DataFrame(
         [
             {
                 "order": " > ".join(order),
                 "strict": strict,
-                "dominant": order[0],
+                "largest_median": order[0],
+                "dominant_significant": top,
                 **{f"median_{t}": float(medians[t]) for t in TERMS},
             }
         ]
@@ -83,14 +85,15 @@ def fig5(rms: pd.DataFrame) -> dict[str, pd.DataFrame]:
 
 
 def sensitivity(
-    covariances: pd.DataFrame, sd: Sequence[float], scales: Sequence[float]
+    covariances: pd.DataFrame, sd: Sequence[float], scales: Sequence[float], alpha: float
 ) -> pd.DataFrame:
     """The two conclusions under every mix of noise SDs sd * (s1, s2, s3), s_i in scales.
 
     One row per mix: the scale factors and SDs, r(COP vel, COM vel), r(COP vel, COM acc),
     ``acc_beats_vel``, the median COM displacement and COP velocity RMS (mm, mm/s), the
-    term order by median contribution, whether Kd dominates and whether the full order
-    is strict (every pair different, Bonferroni).
+    term order by median contribution, whether Kd has the largest median, whether Kd
+    dominates (significantly above every other term, Wilcoxon-Bonferroni at ``alpha``)
+    and whether the full order is strict (every pair different).
     """
     rows = []
     sd = np.asarray(sd, dtype=float)
@@ -99,7 +102,7 @@ def sensitivity(
         rms = mix_rms(covariances, mix)
         corr = fig4(rms).set_index("pair")["r"]
         wide = contributions(rms, TERMS, TOTAL)
-        order, strict = dominance_order(wide, pairwise_wilcoxon(wide))
+        order, strict, top = dominance_order(wide, pairwise_wilcoxon(wide, alpha))
         rows.append(
             {
                 "scale_n1": combo[0],
@@ -114,7 +117,8 @@ def sensitivity(
                 "median_com_disp_rms_mm": float(rms["com_disp_rms_mm"].median()),
                 "median_cop_vel_rms_mm_s": float(rms["cop_vel_rms_mm_s"].median()),
                 "order": " > ".join(order),
-                "kd_dominant": order[0] == "Kd",
+                "kd_largest_median": order[0] == "Kd",
+                "kd_dominant": order[0] == "Kd" and top,
                 "order_strict": strict,
             }
         )

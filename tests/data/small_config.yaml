@@ -35,6 +35,7 @@ masani2014:
     pendulums:
       - {name: average, h: 0.846, m: 59.2, inertia: 55.2}
       - {name: smallest, h: 0.797, m: 49.6, inertia: 41.3}
+    g: 9.81
     b: 5.0
     tau: 0.08
     grid:
@@ -68,16 +69,13 @@ masani2014:
       duration: 8.0
       transient: 2.0
       chunks: 2
-    example:
-      pendulum: average
-      kp: 100
-      ki: 100
-      kd: 200
-      k: 600
-      inv_omega_n: 0.1
-      noise_setting: 1
+    examples:
+      configurations:
+        - {pendulum: average, kp: 100, ki: 100, kd: 200, k: 600, inv_omega_n: 0.1, noise_setting: 1}
       window: 4.0
       stride: 5
+    stats:
+      alpha: 0.05
     sensitivity:
       scales: [0.5, 2.0]
     plot:

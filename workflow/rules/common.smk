@@ -75,32 +75,33 @@ def check_masani(cfg):
             "Invalid configuration: config key 'masani2014.simulation.pendulums' has "
             "repeated names."
         )
-    ex = sim["example"]
-    if ex["pendulum"] not in names:
-        raise WorkflowError(
-            "Invalid configuration: config key 'masani2014.simulation.example.pendulum' "
-            f"is {ex['pendulum']!r}, not one of the pendulums {names}."
-        )
-    for key in ("kp", "ki", "kd", "k", "inv_omega_n"):
-        if not any(abs(ex[key] - v) < 1e-12 for v in sim["grid"][key]):
-            raise WorkflowError(
-                f"Invalid configuration: config key 'masani2014.simulation.example.{key}' "
-                f"is {ex[key]}, which is not in the grid {sim['grid'][key]}."
-            )
+    ex_cfg = sim["examples"]
     n_settings = (
         len(tcs["n1"])
         if sim["noise"]["design"] == "levels"
         else len(tcs["n1"]) * len(tcs["n2"]) * len(tcs["n3"])
     )
-    if ex["noise_setting"] >= n_settings:
+    for i, ex in enumerate(ex_cfg["configurations"]):
+        where = f"masani2014.simulation.examples.configurations.{i}"
+        if ex["pendulum"] not in names:
+            raise WorkflowError(
+                f"Invalid configuration: config key '{where}.pendulum' is "
+                f"{ex['pendulum']!r}, not one of the pendulums {names}."
+            )
+        for key in ("kp", "ki", "kd", "k", "inv_omega_n"):
+            if not any(abs(ex[key] - v) < 1e-12 for v in sim["grid"][key]):
+                raise WorkflowError(
+                    f"Invalid configuration: config key '{where}.{key}' is {ex[key]}, "
+                    f"which is not in the grid {sim['grid'][key]}."
+                )
+        if ex["noise_setting"] >= n_settings:
+            raise WorkflowError(
+                f"Invalid configuration: config key '{where}.noise_setting' is "
+                f"{ex['noise_setting']}, but there are only {n_settings} noise settings."
+            )
+    if ex_cfg["window"] > run["duration"]:
         raise WorkflowError(
-            "Invalid configuration: config key "
-            "'masani2014.simulation.example.noise_setting' is "
-            f"{ex['noise_setting']}, but there are only {n_settings} noise settings."
-        )
-    if ex["window"] > run["duration"]:
-        raise WorkflowError(
-            "Invalid configuration: config key 'masani2014.simulation.example.window' "
+            "Invalid configuration: config key 'masani2014.simulation.examples.window' "
             "exceeds run.duration."
         )
 
@@ -135,6 +136,7 @@ def masani_loop_params():
     """Body and loop constants shared by the Masani simulation rules (plain values)."""
     return {
         "pendulums": [dict(p) for p in MASANI_SIM["pendulums"]],
+        "g": float(MASANI_SIM["g"]),
         "b": float(MASANI_SIM["b"]),
         "tau": float(MASANI_SIM["tau"]),
         "derivative": dict(MASANI_SIM["derivative"]),
@@ -156,3 +158,12 @@ def masani_noise_sd():
     """The noise SDs (n1 rad, n2 N m, n3 N m) as a plain list."""
     sd = MASANI_SIM["noise"]["sd"]
     return [float(sd["n1"]), float(sd["n2"]), float(sd["n3"])]
+
+
+def masani_screen_params():
+    """The screening keys that change its result (not the reading, which only selects)."""
+    scr = MASANI_SIM["screening"]
+    return {
+        key: float(scr[key])
+        for key in ("phase_margin_deg", "gain_margin_db", "omega_min", "omega_max")
+    } | {"points_per_decade": int(scr["points_per_decade"])}

@@ -31,7 +31,7 @@ rule masani2014_screen:
     params:
         loop=masani_loop_params(),
         grid=MASANI_SIM["grid"],
-        screening=MASANI_SIM["screening"],
+        screening=masani_screen_params(),
     script:
         "../scripts/masani2014_screen.py"
 
@@ -105,7 +105,7 @@ rule masani2014_example:
     params:
         loop=masani_loop_params(),
         run=masani_run_params(),
-        example=MASANI_SIM["example"],
+        examples=MASANI_SIM["examples"],
     script:
         "../scripts/masani2014_example.py"
 
@@ -140,6 +140,8 @@ rule masani2014_stats:
         "logs/masani2014/simulation/stats.log",
     conda:
         QUIETSTANCE_ENV
+    params:
+        alpha=float(MASANI_SIM["stats"]["alpha"]),
     script:
         "../scripts/masani2014_stats.py"
 
@@ -158,6 +160,7 @@ rule masani2014_sensitivity:
     params:
         sd=masani_noise_sd(),
         scales=[float(s) for s in MASANI_SIM["sensitivity"]["scales"]],
+        alpha=float(MASANI_SIM["stats"]["alpha"]),
     script:
         "../scripts/masani2014_sensitivity.py"
 

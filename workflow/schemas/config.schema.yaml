@@ -236,7 +236,7 @@ properties:
         description: The simulation study (Section 2.2, Fig. 1, Appendix 2).
         type: object
         additionalProperties: false
-        required: [seed, pendulums, b, tau, grid, derivative, screening, noise, run, example, sensitivity, plot]
+        required: [seed, pendulums, g, b, tau, grid, derivative, screening, noise, run, examples, stats, sensitivity, plot]
         properties:
           seed:
             description: >
@@ -266,6 +266,10 @@ properties:
               - {name: average, h: 0.846, m: 59.2, inertia: 55.2}
               - {name: largest, h: 0.896, m: 68.8, inertia: 69.0}
               - {name: smallest, h: 0.797, m: 49.6, inertia: 41.3}
+          g:
+            description: Gravitational acceleration (m/s^2); standard gravity, as in Appendix 1's m g h.
+            $ref: "#/$defs/positive_number"
+            default: 9.81
           b:
             description: Mechanical viscosity B (N m s/rad), Appendix 2.
             type: number
@@ -323,7 +327,7 @@ properties:
             additionalProperties: false
             required: [phase_margin_deg, gain_margin_db, gain_margin_reading, omega_min, omega_max, points_per_decade]
             properties:
-              phase_margin_deg: {description: "Required phase margin at every gain crossover (degrees), Section 2.2.2.", type: number, minimum: 0, default: 5.0}
+              phase_margin_deg: {description: "Required phase margin (degrees), Section 2.2.2: at every gain crossover of the whole loop L (neural and mechanical paths, K and B included), |angle(L) + 180| >= this, so that no rotation of the curve by less can reach -1.", type: number, minimum: 0, default: 5.0}
               gain_margin_db: {description: "Required gain margin (dB), Section 2.2.2.", type: number, minimum: 0, default: 2.0}
               gain_margin_reading:
                 description: >
@@ -387,21 +391,49 @@ properties:
               duration: {description: "Analysed length of each simulation (s): 150 s, Section 2.2.2.", $ref: "#/$defs/positive_number", default: 150.0}
               transient: {description: "Initial transient simulated and discarded (s); not from the paper. Noises start stationary; 20 s lets the loop settle.", type: number, minimum: 0, default: 20.0}
               chunks: {description: "Number of scatter jobs the simulations are split into (a workflow knob, not from the paper); results do not depend on it.", type: integer, minimum: 1, maximum: 1000, default: 2}
-          example:
-            description: The configuration whose time series Fig. 5A and the sway figure show (not from the paper, which does not say which it plotted); it must be in the grid and accepted.
+          examples:
+            description: >
+              The configurations whose full time series are kept (not from the paper, which
+              does not say which it plotted): the first is drawn in Fig. 5A and the sway
+              figure. Each must be in the grid and accepted by the screen.
             type: object
             additionalProperties: false
-            required: [pendulum, kp, ki, kd, k, inv_omega_n, noise_setting, window, stride]
+            required: [configurations, window, stride]
             properties:
-              pendulum: {description: "Pendulum name; not from the paper.", type: string, default: average}
-              kp: {description: "Kp (N m/rad); not from the paper.", type: number, default: 100}
-              ki: {description: "Ki (N m/(rad s)); not from the paper.", type: number, default: 100}
-              kd: {description: "Kd (N m s/rad); not from the paper.", type: number, default: 200}
-              k: {description: "K (N m/rad); not from the paper.", type: number, default: 600}
-              inv_omega_n: {description: "1/wn (s); not from the paper.", type: number, default: 0.1}
-              noise_setting: {description: "Index of the noise setting (0-based); not from the paper.", type: integer, minimum: 0, default: 1}
+              configurations:
+                description: "Example configurations: pendulum name, gains (Kp N m/rad, Ki N m/(rad s), Kd N m s/rad, K N m/rad), 1/wn (s) and the 0-based noise setting; not from the paper."
+                type: array
+                minItems: 1
+                items:
+                  type: object
+                  additionalProperties: false
+                  required: [pendulum, kp, ki, kd, k, inv_omega_n, noise_setting]
+                  properties:
+                    pendulum: {type: string}
+                    kp: {type: number}
+                    ki: {type: number}
+                    kd: {type: number}
+                    k: {type: number}
+                    inv_omega_n: {type: number}
+                    noise_setting: {type: integer, minimum: 0}
+                default:
+                  - {pendulum: average, kp: 100, ki: 100, kd: 200, k: 600, inv_omega_n: 0.1, noise_setting: 1}
+                  - {pendulum: largest, kp: 0, ki: 0, kd: 300, k: 900, inv_omega_n: 0.1, noise_setting: 1}
+                  - {pendulum: smallest, kp: 100, ki: 300, kd: 200, k: 400, inv_omega_n: 0.1, noise_setting: 1}
               window: {description: "Seconds of series kept from the start of the analysed window; not from the paper.", $ref: "#/$defs/positive_number", default: 20.0}
               stride: {description: "Keep every stride-th sample of the example series; not from the paper.", type: integer, minimum: 1, default: 5}
+          stats:
+            description: The tests of Fig. 5B (Section 2.2.2).
+            type: object
+            additionalProperties: false
+            required: [alpha]
+            properties:
+              alpha:
+                description: Significance level of the Wilcoxon signed-rank tests after Bonferroni correction (Section 2.2.2, p < 0.05).
+                type: number
+                exclusiveMinimum: 0
+                exclusiveMaximum: 1
+                default: 0.05
           sensitivity:
             description: >
               Noise-amplitude mixes for the sensitivity analysis (not from the paper): every

@@ -1,27 +1,19 @@
-"""Masani et al. Fig. 5A and the sway figure: the example configuration's time series."""
+"""Masani et al. Fig. 5A and the sway figure: the example configurations' time series."""
 
-import numpy as np
 import pandas as pd
 
 from quietstance.io import setup_logging, write_table
 from quietstance.loop import derivative_coefficient
 from quietstance.posturography import Differentiator
-from quietstance.simulate import run_plan
+from quietstance.simulate import find_simulations, run_plan
 
 log = setup_logging(snakemake.log[0])
-loop, run, ex = snakemake.params.loop, snakemake.params.run, snakemake.params.example
+loop, run, ex = snakemake.params.loop, snakemake.params.run, snakemake.params.examples
 plan = pd.read_csv(snakemake.input.plan)
-match = (plan["pendulum"] == ex["pendulum"]) & (plan["noise_setting"] == ex["noise_setting"])
-for key in ("kp", "ki", "kd", "k", "inv_omega_n"):
-    match &= np.isclose(plan[key], ex[key])
-if not match.any():
-    raise ValueError(
-        "config key 'masani2014.simulation.example' names a configuration that the "
-        "screening did not accept; choose one from tables/simulation_plan.csv"
-    )
-row = plan[match].iloc[:1]
+ids = find_simulations(plan, ex["configurations"])
 _, series = run_plan(
-    row,
+    plan.set_index("sim_id").loc[ids].reset_index(),
+    g=loop["g"],
     b=loop["b"],
     tau=loop["tau"],
     derivative_n=derivative_coefficient(loop["derivative"]["form"], loop["derivative"]["filter_n"]),
@@ -30,10 +22,12 @@ _, series = run_plan(
     duration=run["duration"],
     transient=run["transient"],
     differentiator=Differentiator(**run["differentiator"]),
-    example_sim_ids=[int(row["sim_id"].iloc[0])],
+    example_sim_ids=ids,
     example_window=float(ex["window"]),
     example_stride=int(ex["stride"]),
-    label="example",
+    label="examples",
 )
-write_table(series, snakemake.output.series)
-log.info("example simulation %d: %d samples", int(row["sim_id"].iloc[0]), len(series))
+# keep the order of the configuration list: the first example is the one drawn
+series["example"] = series["sim_id"].map({sim: i for i, sim in enumerate(ids)})
+write_table(series.sort_values(["example", "time_s"], kind="stable"), snakemake.output.series)
+log.info("example simulations %s: %d samples each", ids, len(series) // len(ids))

@@ -7,7 +7,9 @@ from quietstance.sway import sensitivity
 
 log = setup_logging(snakemake.log[0])
 covariances = pd.read_csv(snakemake.input.covariances)
-table = sensitivity(covariances, snakemake.params.sd, snakemake.params.scales)
+table = sensitivity(
+    covariances, snakemake.params.sd, snakemake.params.scales, snakemake.params.alpha
+)
 write_table(table, snakemake.output.sensitivity)
 log.info(
     "%d mixes: acc > vel in %d, Kd dominant in %d",

@@ -24,6 +24,7 @@ log.info(
 )
 covariances, _ = run_plan(
     part,
+    g=loop["g"],
     b=loop["b"],
     tau=loop["tau"],
     derivative_n=derivative_coefficient(loop["derivative"]["form"], loop["derivative"]["filter_n"]),

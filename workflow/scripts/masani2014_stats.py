@@ -8,7 +8,7 @@ from quietstance.sway import fig4, fig5
 log = setup_logging(snakemake.log[0])
 rms = pd.read_csv(snakemake.input.simulations)
 write_table(fig4(rms), snakemake.output.fig4)
-tables = fig5(rms)
+tables = fig5(rms, snakemake.params.alpha)
 for name in ("contributions", "friedman", "wilcoxon", "order", "correlations"):
     write_table(tables[name], snakemake.output[name])
 log.info("term order: %s", tables["order"]["order"].iloc[0])
