@@ -11,6 +11,7 @@ configfile: "config/config.yaml"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/lee2021_scalar.smk"
 include: "workflow/rules/masani2014_simulation.smk"
+include: "workflow/rules/claims.smk"
 
 
 rule all:
@@ -18,3 +19,5 @@ rule all:
     input:
         LEE2021_SCALAR_OUTPUTS,
         MASANI2014_SIMULATION_OUTPUTS,
+        "results/claims.md",
+        "results/claims.csv",

@@ -8,7 +8,6 @@ import warnings
 
 import control as ct
 import numpy as np
-import pandas as pd
 import pytest
 
 from quietstance.loop import LoopGains, closed_loop_noise_responses, loop_gain

@@ -131,6 +131,14 @@ def test_masani_outputs_exist_and_are_sane(small_run):
     assert re.search(r"\d+/\d+ systems", log), "no progress in the simulation log"
 
 
+def test_claims_are_judged(small_run):
+    claims = pd.read_csv(small_run / "results" / "claims.csv")
+    spec = yaml.safe_load((REPO / "workflow/claims/claims.yaml").read_text())
+    assert list(claims["id"]) == [e["id"] for e in spec]
+    assert set(claims["verdict"]) <= {"reproduced", "differs", "not built", "not computed"}
+    assert (small_run / "results" / "claims.md").read_text().startswith("# Claims")
+
+
 def test_masani_tables_do_not_depend_on_the_number_of_chunks(small_run, tmp_path):
     workdir = tmp_path / "three"
     shutil.copytree(small_run, workdir, symlinks=True)

@@ -167,3 +167,13 @@ def masani_screen_params():
         key: float(scr[key])
         for key in ("phase_margin_deg", "gain_margin_db", "omega_min", "omega_max")
     } | {"points_per_decade": int(scr["points_per_decade"])}
+
+
+CLAIMS_SPEC = "workflow/claims/claims.yaml"
+
+
+def claims_tables(wildcards):
+    """The result tables that the claims spec reads."""
+    with open(os.path.join(workflow.basedir, CLAIMS_SPEC)) as fh:
+        spec = yaml.safe_load(fh)
+    return sorted({entry["ours"]["table"] for entry in spec if entry.get("ours")})

@@ -1,0 +1,136 @@
+"""The claims evaluator on small tables it can be checked against by hand."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+from quietstance.claims import evaluate, to_markdown
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture
+def root(tmp_path):
+    pd.DataFrame(
+        {
+            "method": ["OLS", "OLS", "CR", "CR"],
+            "a": [-0.5, 0.5, -0.5, 0.5],
+            "err": [0.2, -0.3, 0.01, -0.02],
+            "g": [1, 2, 1, 2],
+        }
+    ).to_csv(tmp_path / "t.csv", index=False)
+    return tmp_path
+
+
+def claim(ours, paper, criterion):
+    return {
+        "id": "x",
+        "paper": "P",
+        "where": "Fig",
+        "statement": "s",
+        "paper_value": paper,
+        "ours": {"table": "t.csv", **ours},
+        "criterion": criterion,
+        "reason": "why",
+    }
+
+
+@pytest.mark.parametrize(
+    ("ours", "paper", "criterion", "value", "verdict"),
+    [
+        (
+            {"select": {"method": "OLS"}, "column": "err", "reduce": "max_abs"},
+            0.3,
+            {"tolerance": 0.0},
+            "0.3",
+            "reproduced",
+        ),
+        (
+            {
+                "select": {"method": "CR", "a": {"abs_min": 0.5}},
+                "column": "err",
+                "reduce": "max_abs",
+            },
+            "< 0.01",
+            {"below": 0.01},
+            "0.02",
+            "differs",
+        ),
+        (
+            {"select": {"method": "CR", "a": 0.5}, "column": "err"},
+            -0.02,
+            {"tolerance": 1e-12},
+            "-0.02",
+            "reproduced",
+        ),
+        ({"reduce": "count"}, 4, {"tolerance": 0}, "4", "reproduced"),
+        (
+            {"column": "err", "reduce": "top_k", "k": 2, "label": "method"},
+            "CR, OLS",
+            {"equals": "CR, OLS"},
+            "CR, OLS",
+            "reproduced",
+        ),
+        (
+            {
+                "select": {"method": "OLS"},
+                "column": "err",
+                "reduce": "monotonic",
+                "by": "g",
+                "within": "max_abs",
+                "direction": "increasing",
+            },
+            True,
+            {"equals": True},
+            "True",
+            "reproduced",
+        ),
+        (
+            {"select": {"method": "nope"}, "column": "err", "reduce": "max"},
+            1.0,
+            {"above": 0.0},
+            "",
+            "not computed",
+        ),
+    ],
+)
+def test_reductions_and_criteria(root, ours, paper, criterion, value, verdict):
+    out = evaluate([claim(ours, paper, criterion)], root).iloc[0]
+    assert out["ours"] == value
+    assert out["verdict"] == verdict
+    assert (out["reason"] != "") == (verdict != "reproduced")
+
+
+def test_not_built_and_markdown(root):
+    spec = [
+        claim({"column": "err", "reduce": "max"}, 0.2, {"tolerance": 0.0}),
+        {
+            "id": "y",
+            "paper": "P",
+            "where": "Fig",
+            "statement": "s|t",
+            "paper_value": 1,
+            "reason": "not yet",
+        },
+    ]
+    table = evaluate(spec, root)
+    assert list(table["verdict"]) == ["reproduced", "not built"]
+    md = to_markdown(table)
+    assert "1 of 2 reproduced" in md and "s\\|t" in md
+
+
+def test_the_project_spec_is_well_formed():
+    spec = yaml.safe_load((REPO / "workflow/claims/claims.yaml").read_text())
+    ids = [e["id"] for e in spec]
+    assert len(ids) == len(set(ids))
+    for entry in spec:
+        assert {"id", "paper", "where", "statement", "paper_value"} <= set(entry)
+        if entry.get("ours"):
+            assert entry["ours"]["table"].startswith("results/")
+            assert len(entry["criterion"]) == 1
+        else:
+            assert entry.get("reason")

@@ -1,0 +1,227 @@
+# Every number and statement of ../shared/TARGETS.md, with where our value comes from and
+# the criterion that judges it (see quietstance.claims). The paper's values judge; no
+# code reads them to produce a result. Entries without `ours` are studies not built yet.
+# The `reason` is shown when a claim is not reproduced.
+
+# ----------------------------------------------------------------- Lee et al., scalar
+- id: lee_ols_zero_bias_at_a0
+  paper: Lee et al.
+  where: Fig. 1
+  statement: OLS bias is zero at a = 0 (max |mean error| over sigma_r)
+  paper_value: 0.0
+  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {method: OLS, a: 0.0}, column: mean_error, reduce: max_abs}
+  criterion: {tolerance: 0.01}
+- id: lee_ols_bias_grows_with_sigma_r
+  paper: Lee et al.
+  where: Fig. 1, Eq. (17)
+  statement: OLS bias (max |mean error| over a) grows with sigma_r
+  paper_value: true
+  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {method: OLS}, column: mean_error, reduce: monotonic, by: sigma_r, within: max_abs, direction: increasing}
+  criterion: {equals: true}
+- id: lee_ols_large_bias
+  paper: Lee et al.
+  where: Fig. 1
+  statement: OLS bias is large at large |a| (max |mean error| at sigma_r = 1, |a| >= 0.5)
+  paper_value: "> 0.1"
+  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {method: OLS, sigma_r: 1.0, a: {abs_min: 0.5}}, column: mean_error, reduce: max_abs}
+  criterion: {above: 0.1}
+- id: lee_ols_small_variance
+  paper: Lee et al.
+  where: Fig. 1
+  statement: OLS has a small variance (max SD of the error over a and sigma_r)
+  paper_value: "< 0.02"
+  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {method: OLS}, column: sd_error, reduce: max}
+  criterion: {below: 0.02}
+- id: lee_cr1_unbiased_large_a
+  paper: Lee et al.
+  where: Fig. 1, Eq. (18)
+  statement: CR(1) is unbiased for large |a| (max |mean error| for |a| >= 0.5)
+  paper_value: 0.0
+  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {method: CR(1), a: {abs_min: 0.5}}, column: mean_error, reduce: max_abs}
+  criterion: {tolerance: 0.02}
+- id: lee_cr1_imprecise_near_0
+  paper: Lee et al.
+  where: Fig. 1
+  statement: CR(1) is imprecise near a = 0 (min SD of the error at a = 0 over sigma_r)
+  paper_value: "> 1"
+  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {method: CR(1), a: 0.0}, column: sd_error, reduce: min}
+  criterion: {above: 1.0}
+- id: lee_cr10_accurate_every_a
+  paper: Lee et al.
+  where: Fig. 1
+  statement: CR(10) is accurate at every a (max |mean error| over a and sigma_r)
+  paper_value: 0.0
+  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {method: CR(10)}, column: mean_error, reduce: max_abs}
+  criterion: {tolerance: 0.1}
+- id: lee_fig2_mean_falls_with_m
+  paper: Lee et al.
+  where: Fig. 2A
+  statement: mean |a_CR(m) - a| (averaged over a) falls monotonically with m
+  paper_value: true
+  ours: {table: results/lee2021/scalar/tables/fig2_abs_error_summary.csv, select: {panel: A}, column: mean_abs_error, reduce: monotonic, by: m, within: mean, direction: decreasing}
+  criterion: {equals: true}
+- id: lee_fig2_var_falls_with_m
+  paper: Lee et al.
+  where: Fig. 2A
+  statement: the variance of |a_CR(m) - a| (averaged over a) falls monotonically with m
+  paper_value: true
+  ours: {table: results/lee2021/scalar/tables/fig2_abs_error_summary.csv, select: {panel: A}, column: var_abs_error, reduce: monotonic, by: m, within: mean, direction: decreasing}
+  criterion: {equals: true}
+- id: lee_fig2_mean_falls_with_nt
+  paper: Lee et al.
+  where: Fig. 2B
+  statement: mean |a_CR(m) - a| (averaged over a) falls monotonically with n_T
+  paper_value: true
+  ours: {table: results/lee2021/scalar/tables/fig2_abs_error_summary.csv, select: {panel: B}, column: mean_abs_error, reduce: monotonic, by: n_trials, within: mean, direction: decreasing}
+  criterion: {equals: true}
+- id: lee_fig2_var_falls_with_nt
+  paper: Lee et al.
+  where: Fig. 2B
+  statement: the variance of |a_CR(m) - a| (averaged over a) falls monotonically with n_T
+  paper_value: true
+  ours: {table: results/lee2021/scalar/tables/fig2_abs_error_summary.csv, select: {panel: B}, column: var_abs_error, reduce: monotonic, by: n_trials, within: mean, direction: decreasing}
+  criterion: {equals: true}
+  reason: at a = 0 the CR(m) error does not shrink with n_T (a ratio of zero-mean autocorrelations), and that a dominates the average
+
+# ------------------------------------------------------------ Masani et al., simulation
+- id: masani_sim_count
+  paper: Masani et al.
+  where: Section 3.2
+  statement: simulations of 150 s in total
+  paper_value: 1782
+  ours: {table: results/masani2014/simulation/tables/simulation_plan.csv, reduce: count}
+  criterion: {tolerance: 0}
+  reason: "our screen accepts 572 configurations (upper gain-margin reading) x 3 noise settings; the paper does not say how it combined the noise levels or read the gain margin"
+- id: masani_range_kp
+  paper: Masani et al.
+  where: Appendix 2
+  statement: accepted Kp range (N m/rad)
+  paper_value: "0-500"
+  ours: {table: results/masani2014/simulation/tables/screening_ranges.csv, select: {verdict: accepted_upper, gain: kp}, column: [min_accepted, max_accepted], reduce: range}
+  criterion: {equals: "0-500"}
+- id: masani_range_kd
+  paper: Masani et al.
+  where: Appendix 2
+  statement: accepted Kd range (N m s/rad)
+  paper_value: "100-300"
+  ours: {table: results/masani2014/simulation/tables/screening_ranges.csv, select: {verdict: accepted_upper, gain: kd}, column: [min_accepted, max_accepted], reduce: range}
+  criterion: {equals: "100-300"}
+- id: masani_range_ki
+  paper: Masani et al.
+  where: Appendix 2
+  statement: accepted Ki range (N m/(rad s))
+  paper_value: "100-300"
+  ours: {table: results/masani2014/simulation/tables/screening_ranges.csv, select: {verdict: accepted_upper, gain: ki}, column: [min_accepted, max_accepted], reduce: range}
+  criterion: {equals: "100-300"}
+  reason: "our screen accepts loops without integral action (Ki = 0) that meet both margins; so does the 'both' reading"
+- id: masani_range_k
+  paper: Masani et al.
+  where: Appendix 2
+  statement: accepted K range (N m/rad)
+  paper_value: "100-1000"
+  ours: {table: results/masani2014/simulation/tables/screening_ranges.csv, select: {verdict: accepted_upper, gain: k}, column: [min_accepted, max_accepted], reduce: range}
+  criterion: {equals: "100-1000"}
+  reason: "under the 'upper' reading a loop with K = 0 and Kp > m g h passes (its lower gain margin is not checked); the 'both' reading gives 100-1000"
+- id: masani_range_k_both
+  paper: Masani et al.
+  where: Appendix 2
+  statement: accepted K range (N m/rad) under the 'both' gain-margin reading
+  paper_value: "100-1000"
+  ours: {table: results/masani2014/simulation/tables/screening_ranges.csv, select: {verdict: accepted_both, gain: k}, column: [min_accepted, max_accepted], reduce: range}
+  criterion: {equals: "100-1000"}
+- id: masani_range_ki_both
+  paper: Masani et al.
+  where: Appendix 2
+  statement: accepted Ki range (N m/(rad s)) under the 'both' gain-margin reading
+  paper_value: "100-300"
+  ours: {table: results/masani2014/simulation/tables/screening_ranges.csv, select: {verdict: accepted_both, gain: ki}, column: [min_accepted, max_accepted], reduce: range}
+  criterion: {equals: "100-300"}
+  reason: "loops without integral action (Ki = 0) meet both margins in our exact screen"
+- id: masani_range_wn
+  paper: Masani et al.
+  where: Appendix 2
+  statement: accepted 1/wn range (s)
+  paper_value: "0.1-0.2"
+  ours: {table: results/masani2014/simulation/tables/screening_ranges.csv, select: {verdict: accepted_upper, gain: inv_omega_n}, column: [min_accepted, max_accepted], reduce: range}
+  criterion: {equals: "0.1-0.2"}
+- id: masani_fig4_r_disp
+  paper: Masani et al.
+  where: Fig. 4A
+  statement: r(COM displacement, COP displacement) over all simulations
+  paper_value: 0.952
+  ours: {table: results/masani2014/simulation/tables/fig4_correlations.csv, select: {pair: COM disp - COP disp}, column: r}
+  criterion: {tolerance: 0.03}
+  reason: "a few nearly marginal accepted loops sway by up to 0.3 m and dominate r; the paper gives no noise amplitudes"
+- id: masani_fig4_r_vel
+  paper: Masani et al.
+  where: Fig. 4B
+  statement: r(COP velocity, COM velocity) over all simulations
+  paper_value: 0.799
+  ours: {table: results/masani2014/simulation/tables/fig4_correlations.csv, select: {pair: COP vel - COM vel}, column: r}
+  criterion: {tolerance: 0.03}
+  reason: "r depends on the noise amplitudes, which the paper does not give (0.56-0.93 across our 27 mixes, sensitivity.csv)"
+- id: masani_fig4_r_acc
+  paper: Masani et al.
+  where: Fig. 4C
+  statement: r(COP velocity, COM acceleration) over all simulations
+  paper_value: 0.985
+  ours: {table: results/masani2014/simulation/tables/fig4_correlations.csv, select: {pair: COP vel - COM acc}, column: r}
+  criterion: {tolerance: 0.03}
+- id: masani_fig4_p
+  paper: Masani et al.
+  where: Fig. 4
+  statement: all three correlations significant (largest p)
+  paper_value: "< 0.001"
+  ours: {table: results/masani2014/simulation/tables/fig4_correlations.csv, column: p, reduce: max}
+  criterion: {below: 0.001}
+- id: masani_fig4_acc_beats_vel
+  paper: Masani et al.
+  where: Fig. 4B-C
+  statement: COP velocity correlates more with COM acceleration than with COM velocity (configured noise)
+  paper_value: true
+  ours: {table: results/masani2014/simulation/tables/sensitivity.csv, select: {scale_n1: 1.0, scale_n2: 1.0, scale_n3: 1.0}, column: acc_beats_vel}
+  criterion: {equals: true}
+- id: masani_fig5_friedman
+  paper: Masani et al.
+  where: Fig. 5B
+  statement: Friedman test across the five terms
+  paper_value: "< 0.0001"
+  ours: {table: results/masani2014/simulation/tables/fig5_friedman.csv, column: p}
+  criterion: {below: 0.0001}
+- id: masani_fig5_order
+  paper: Masani et al.
+  where: Fig. 5B
+  statement: order of the terms' contributions
+  paper_value: Kd > K > Ki > Kp > B
+  ours: {table: results/masani2014/simulation/tables/fig5_order.csv, column: order}
+  criterion: {equals: Kd > K > Ki > Kp > B}
+  reason: "Kd and K, and Kp and Ki, swap or tie with the noise mix (sensitivity.csv); the paper gives no noise amplitudes"
+- id: masani_fig5_all_pairs
+  paper: Masani et al.
+  where: Fig. 5B
+  statement: every pair of terms differs (Wilcoxon, Bonferroni)
+  paper_value: true
+  ours: {table: results/masani2014/simulation/tables/fig5_order.csv, column: strict}
+  criterion: {equals: true}
+  reason: "Kd and K do not differ significantly at the configured noise (fig5_wilcoxon.csv)"
+- id: masani_fig5_kd_dominant
+  paper: Masani et al.
+  where: Fig. 5B
+  statement: the Kd term has the largest contribution
+  paper_value: Kd
+  ours: {table: results/masani2014/simulation/tables/fig5_order.csv, column: largest_median}
+  criterion: {equals: Kd}
+- id: masani_fig5c_top_two
+  paper: Masani et al.
+  where: Fig. 5C
+  statement: the two terms most correlated with the torque derivative
+  paper_value: "dTQ - B, dTQ - Kd"
+  ours: {table: results/masani2014/simulation/tables/fig5_correlations.csv, column: r, reduce: top_k, k: 2, label: pair}
+  criterion: {equals: "dTQ - B, dTQ - Kd"}
+
+# ------------------------------------------------------------ not built yet
+- {id: masani_exp_fig2a, paper: Masani et al., where: Fig. 2A, statement: "young vs elderly t-tests of RMS: COP disp p = 0.079, COM disp 0.927, COM vel 0.104, COP vel < 0.0001, COMaccf < 0.0001, COMaccl 0.002", paper_value: see statement, reason: "the experimental study is not built yet (issue 4)"}
+- {id: masani_exp_fig2b, paper: Masani et al., where: Fig. 2B, statement: "pooled Pearson r: 0.951, 0.717, 0.900, 0.838, 0.951, 0.606", paper_value: see statement, reason: "the experimental study is not built yet (issue 4)"}
+- {id: masani_exp_fig3, paper: Masani et al., where: Fig. 3, statement: "Eq. (1) r > 0.9 on the identity line (A, B); Eq. (2) r = 0.945 (C) and 0.501 (D), off the line", paper_value: see statement, reason: "the experimental study is not built yet (issue 4)"}
+- {id: lee_dip_case1, paper: Lee et al., where: Fig. 4, statement: "Case 1: e_A,OLS = 284.5 % (sigma_v 0.001) and 86.9 % (0.005); e_K,OLS about 150 %; CR e_A about 10 % (sd 9), e_K about 11 % (sd 10)", paper_value: see statement, reason: "the double inverted pendulum is not built yet (issue 5)"}
+- {id: lee_dip_case2, paper: Lee et al., where: Fig. 5, statement: "Case 2: e_K,OLS above 400 %; CR e_A about 10 % (sd 7), e_K about 9 % (sd 6)", paper_value: see statement, reason: "the double inverted pendulum is not built yet (issue 5)"}
