@@ -159,7 +159,7 @@
   paper_value: 0.799
   ours: {table: results/masani2014/simulation/tables/fig4_correlations.csv, select: {pair: COP vel - COM vel}, column: r}
   criterion: {tolerance: 0.03}
-  reason: "r depends on the noise amplitudes, which the paper does not give (0.56-0.93 across our 27 mixes, sensitivity.csv)"
+  reason: "r depends on the noise amplitudes, which the paper does not give (-0.05 to 0.93 across our 27 mixes, sensitivity.csv)"
 - id: masani_fig4_r_acc
   paper: Masani et al.
   where: Fig. 4C
