@@ -246,7 +246,7 @@ def _bad(path: str, value=None, delete: bool = False) -> dict:
     *parents, leaf = path.split(".")
     node = cfg
     for key in parents:
-        node = node[key]
+        node = node[int(key)] if key.isdigit() else node[key]
     if delete:
         del node[leaf]
     else:
@@ -284,8 +284,8 @@ def _bad(path: str, value=None, delete: bool = False) -> dict:
             "whole number",
         ),
         (
-            _bad("masani2014.simulation.example.kd", 150),
-            "masani2014.simulation.example.kd",
+            _bad("masani2014.simulation.examples.configurations.0.kd", 150),
+            "masani2014.simulation.examples.configurations.0.kd",
             "not in the grid",
         ),
         (
