@@ -172,6 +172,7 @@ def test_tables_identical_at_j1_and_j2(small_run, tmp_path):
                 "lee2021_scalar_fig2_simulate",
                 "lee2021_scalar_fig2_summarise",
                 "lee2021_scalar_fig2_plot",
+                "claims",
                 "all",
             },
         ),
@@ -181,6 +182,7 @@ def test_tables_identical_at_j1_and_j2(small_run, tmp_path):
                 "lee2021_scalar_fig1_simulate",
                 "lee2021_scalar_fig1_summarise",
                 "lee2021_scalar_fig1_plot",
+                "claims",
                 "all",
             },
         ),
@@ -200,6 +202,7 @@ def test_tables_identical_at_j1_and_j2(small_run, tmp_path):
             lambda c: c["masani2014"]["simulation"]["noise"]["sd"].update(n3=0.4),
             {
                 "masani2014_rms",
+                "claims",
                 "masani2014_stats",
                 "masani2014_sensitivity",
                 "masani2014_fig4",

@@ -190,3 +190,87 @@ def simulate_dip(
         qd = x[..., 2:] + dt * qdd
         x = np.concatenate([x[..., :2] + dt * qd, qd], axis=-1)
     return z
+
+
+def relative_error(true: ArrayLike, estimate: ArrayLike) -> float:
+    """||true - estimate||_2 / ||true||_2 (spectral norm), Lee et al. Eqs. (19)-(20)."""
+    true = np.asarray(true, dtype=float)
+    return float(np.linalg.norm(true - np.asarray(estimate), 2) / np.linalg.norm(true, 2))
+
+
+def gains_from_discrete(a_d: ArrayLike, a_c: ArrayLike, b_c: ArrayLike, dt: float):
+    """Closed-loop A_cl and gain K_x from a discrete estimate of the semi-implicit map.
+
+    A_cl = the continuous conversion of ``a_d`` with its first two rows replaced by
+    [0, I]; K_x = B_c^+ (A_c - A_cl) (Lee et al. Eq. 13).
+    """
+    a_cl = continuous_from_semi_implicit(a_d, dt)
+    n = a_cl.shape[-1] // 2
+    a_cl[:n] = np.hstack([np.zeros((n, n)), np.eye(n)])
+    k_x = np.linalg.pinv(np.asarray(b_c)) @ (np.asarray(a_c) - a_cl)
+    return a_cl, k_x
+
+
+def identification_study(
+    body: DoublePendulum,
+    k_x: ArrayLike,
+    *,
+    sigma_e_values: list[float],
+    sigma_v_values: list[float],
+    sigma_eta: float,
+    n_trials: int,
+    n_steps: int,
+    dt: float,
+    iterations: int,
+    m: int,
+    yw_max_order: int,
+    rng: np.random.Generator,
+):
+    """OLS, CR(m) and Yule-Walker identification of A_cl and K_x over the noise grid.
+
+    Simulates ``n_trials`` trials of ``n_steps`` steps for every (sigma_e, sigma_v) and
+    iteration at once (:func:`simulate_dip`), then identifies the discrete closed loop
+    from each iteration's trials by OLS (Eq. 21), CR(m) (Eq. 9) and the Yule-Walker
+    VAR(p) with the AIC order (its A_1), converts it (:func:`gains_from_discrete`) and
+    scores it by Eqs. (19)-(20). Returns a tidy DataFrame: one row per (sigma_e,
+    sigma_v, iteration, method) with ``e_A``, ``e_K`` (fractions) and ``order``.
+    """
+    import pandas as pd
+
+    from .estimators import (
+        autocorrelation,
+        cr_estimate,
+        ols_estimate,
+        yule_walker_order,
+        yule_walker_var,
+    )
+
+    a_c, b_c = linearise(body)
+    a_cl_true = closed_loop(a_c, b_c, k_x)
+    se = np.asarray(sigma_e_values, dtype=float)[:, None, None, None]
+    sv = np.asarray(sigma_v_values, dtype=float)[None, :, None, None]
+    shape = (len(sigma_e_values), len(sigma_v_values), int(iterations), int(n_trials))
+    z = simulate_dip(body, k_x, sigma_e=se, sigma_eta=sigma_eta, sigma_v=sv,
+                     n_steps=int(n_steps), dt=dt, rng=rng, batch_shape=shape)
+    rows = []
+    for i, s_e in enumerate(sigma_e_values):
+        for j, s_v in enumerate(sigma_v_values):
+            for it in range(int(iterations)):
+                trials = z[i, j, it]
+                order, _ = yule_walker_order(trials, yw_max_order)
+                estimates = {
+                    "OLS": (ols_estimate(trials), 1),
+                    f"CR({m})": (cr_estimate(autocorrelation(trials, m + 1), m), 1),
+                    "YW-AIC": (yule_walker_var(trials, order)[0][0], order),
+                }
+                for method, (a_d, p) in estimates.items():
+                    a_cl, k_hat = gains_from_discrete(a_d, a_c, b_c, dt)
+                    rows.append({"sigma_e": float(s_e), "sigma_v": float(s_v),
+                                 "sigma_eta": float(sigma_eta), "iteration": it,
+                                 "method": method, "order": p,
+                                 "e_A": relative_error(a_cl_true, a_cl),
+                                 "e_K": relative_error(k_x, k_hat)})
+    return pd.DataFrame(rows)
+
+
+__all__ += ["gains_from_discrete", "identification_study", "relative_error"]

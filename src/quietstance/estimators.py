@@ -35,6 +35,8 @@ __all__ = [
     "scalar_cr_estimate",
     "scalar_ols_estimate",
     "scalar_ols_expected",
+    "yule_walker_var",
+    "yule_walker_order",
 ]
 
 FloatArray = NDArray[np.float64]
@@ -83,8 +85,8 @@ def autocorrelation(z: ArrayLike, max_lag: int) -> FloatArray:
     for k in range(max_lag + 1):
         lead = arr[..., k:, :]
         lagged = arr[..., : n_samples - k, :]
-        # (..., n_trials, n_z, n_z): sum over time of z_t z_{t-k}^T
-        s = np.einsum("...ti,...tj->...ij", lead, lagged)
+        # (..., n_trials, n_z, n_z): sum over time of z_t z_{t-k}^T (a BLAS product)
+        s = np.swapaxes(lead, -1, -2) @ lagged
         lags.append(s.mean(axis=-3) / (n_samples - k))
     return np.stack(lags, axis=-3)
 
@@ -178,8 +180,8 @@ def ols_estimate(z: ArrayLike, h: ArrayLike | None = None) -> FloatArray:
         raise ValueError("OLS needs at least two samples per trial")
     lead = arr[..., 1:, :]
     lagged = arr[..., :-1, :]
-    s1 = np.einsum("...ti,...tj->...ij", lead, lagged).sum(axis=-3)
-    s0 = np.einsum("...ti,...tj->...ij", lagged, lagged).sum(axis=-3)
+    s1 = (np.swapaxes(lead, -1, -2) @ lagged).sum(axis=-3)
+    s0 = (np.swapaxes(lagged, -1, -2) @ lagged).sum(axis=-3)
     # core = s1 s0^{-1}  <=>  core^T = solve(s0^T, s1^T); s0 is symmetric
     core = np.swapaxes(np.linalg.solve(s0, np.swapaxes(s1, -1, -2)), -1, -2)
     return _apply_h(core, h)
@@ -204,6 +206,64 @@ def ols_from_autocorrelation(r: ArrayLike, h: ArrayLike | None = None) -> FloatA
     r0, r1 = r_arr[..., 0, :, :], r_arr[..., 1, :, :]
     core = np.swapaxes(np.linalg.solve(np.swapaxes(r0, -1, -2), np.swapaxes(r1, -1, -2)), -1, -2)
     return _apply_h(core, h)
+
+
+def yule_walker_var(
+    z: ArrayLike | None, p: int, r: ArrayLike | None = None
+) -> tuple[FloatArray, FloatArray]:
+    """Multivariate Yule-Walker estimate of a VAR(p) (Lee et al., appendix).
+
+    Solves r = Phi R with r = [R(1), ..., R(p)] and the block-Toeplitz R whose block
+    (i, j) is R(j - i) for j >= i and R(i - j)^T otherwise, from the trial-averaged
+    autocorrelations of :func:`autocorrelation`.
+
+    Parameters
+    ----------
+    z
+        Measurements (n_trials, n_samples, n_z) (no batch axes).
+    p
+        Model order, >= 1.
+    r
+        Precomputed autocorrelations (n_lags > p, n_z, n_z); then ``z`` is not used.
+
+    Returns
+    -------
+    coefs, sigma_u
+        ``coefs[j - 1]`` is A_j (n_z x n_z), and sigma_u = R(0) - sum_j A_j R(j)^T the
+        innovation covariance.
+    """
+    p = int(p)
+    if p < 1:
+        raise ValueError(f"the VAR order p must be >= 1; got {p}")
+    r = autocorrelation(z, p) if r is None else np.asarray(r, dtype=float)
+    n = r.shape[-1]
+    big = np.empty((n * p, n * p))
+    for i in range(p):
+        for j in range(p):
+            block = r[j - i] if j >= i else r[i - j].T
+            big[i * n:(i + 1) * n, j * n:(j + 1) * n] = block
+    rhs = np.concatenate([r[k] for k in range(1, p + 1)], axis=-1)
+    phi = np.linalg.solve(big.T, rhs.T).T  # phi @ big = rhs
+    coefs = np.stack([phi[:, j * n:(j + 1) * n] for j in range(p)])
+    sigma = r[0] - sum(coefs[j] @ r[j + 1].T for j in range(p))
+    return coefs, sigma
+
+
+def yule_walker_order(z: ArrayLike, max_order: int) -> tuple[int, FloatArray]:
+    """The VAR order in 1..max_order minimising AIC = ln det(Sigma_u) + 2 p n_z^2 / N.
+
+    N is the number of samples of all trials together; Sigma_u is the Yule-Walker
+    innovation covariance. Returns (order, the AIC of every order).
+    """
+    arr = _as_series(z)
+    n_obs = arr.shape[-3] * arr.shape[-2]
+    n = arr.shape[-1]
+    aic = np.empty(int(max_order))
+    r = autocorrelation(arr, int(max_order))
+    for p in range(1, int(max_order) + 1):
+        _, sigma = yule_walker_var(None, p, r=r)
+        aic[p - 1] = np.linalg.slogdet(sigma)[1] + 2.0 * p * n * n / n_obs
+    return int(np.argmin(aic)) + 1, aic
 
 
 # --------------------------------------------------------------------------- scalar
