@@ -10,6 +10,7 @@ configfile: "config/config.yaml"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/lee2021_scalar.smk"
+include: "workflow/rules/lee2021_dip.smk"
 include: "workflow/rules/masani2014_simulation.smk"
 include: "workflow/rules/claims.smk"
 
@@ -18,6 +19,7 @@ rule all:
     default_target: True
     input:
         LEE2021_SCALAR_OUTPUTS,
+        LEE2021_DIP_OUTPUTS,
         MASANI2014_SIMULATION_OUTPUTS,
         "results/claims.md",
         "results/claims.csv",

@@ -29,6 +29,24 @@ lee2021:
     plot:
       dpi: 200
       fig1_clip_quantile: 0.95
+  dip:
+    # Lee, Zhang & Hogan, "Numerical Simulation: Balance Model", Tables 1-2, Figs. 4-5.
+    seed: 20210701
+    body: {m1: 25.89, l1: 0.857, c1: 0.582, j1: 1.350, m2: 42.20, l2: 0.841, c2: 0.328, j2: 2.547, g: 9.81}
+    cases:
+      case1: {q_diag: [1.0, 1.0, 1.0, 1.0], r_diag: [5.0, 0.2]}
+      case2: {q_diag: [1.0, 1.0, 1.0, 1.0], r_diag: [300000.0, 3333333.3333333335]}
+    sigma_e: [0.01, 0.015, 0.02, 0.025, 0.03]
+    sigma_eta: 0.01
+    sigma_v: [0.001, 0.002, 0.003, 0.004, 0.005]
+    n_trials: 5
+    duration: 90.0
+    dt: 0.01
+    iterations: 10
+    m: 10
+    yw_max_order: 10
+    plot:
+      dpi: 200
 
 posturography:
   # The one differentiator of every derivative in both Masani studies.

@@ -131,6 +131,18 @@ def test_masani_outputs_exist_and_are_sane(small_run):
     assert re.search(r"\d+/\d+ systems", log), "no progress in the simulation log"
 
 
+def test_dip_outputs_exist_and_are_sane(small_run):
+    dip_dir = small_run / "results/lee2021/dip"
+    for fig in ("fig4", "fig5"):
+        assert (dip_dir / "figures" / f"{fig}.png").read_bytes().startswith(b"\x89PNG")
+    summary = pd.read_csv(dip_dir / "tables" / "summary.csv")
+    assert set(summary["case"]) == {"case1", "case2"}
+    assert set(summary["method"]) == {"OLS", "CR(5)", "YW-AIC"}
+    errors = pd.read_csv(dip_dir / "tables" / "errors_case1.csv")
+    assert len(errors) == 2 * 2 * 2 * 3  # sigma_e x sigma_v x iterations x methods
+    assert (errors["e_A"] > 0).all()
+
+
 def test_claims_are_judged(small_run):
     claims = pd.read_csv(small_run / "results" / "claims.csv")
     spec = yaml.safe_load((REPO / "workflow/claims/claims.yaml").read_text())
@@ -213,6 +225,10 @@ def test_tables_identical_at_j1_and_j2(small_run, tmp_path):
             },
         ),
         (
+            lambda c: c["lee2021"]["dip"]["plot"].update(dpi=72),
+            {"lee2021_dip_figure", "all"},
+        ),
+        (
             lambda c: c["masani2014"]["simulation"]["plot"].update(dpi=72),
             {
                 "masani2014_fig4",
@@ -231,6 +247,7 @@ def test_tables_identical_at_j1_and_j2(small_run, tmp_path):
         "fig1-clip",
         "chunk-size",
         "masani-noise-sd",
+        "dip-dpi",
         "masani-dpi",
     ],
 )

@@ -250,8 +250,17 @@ def identification_study(
     se = np.asarray(sigma_e_values, dtype=float)[:, None, None, None]
     sv = np.asarray(sigma_v_values, dtype=float)[None, :, None, None]
     shape = (len(sigma_e_values), len(sigma_v_values), int(iterations), int(n_trials))
-    z = simulate_dip(body, k_x, sigma_e=se, sigma_eta=sigma_eta, sigma_v=sv,
-                     n_steps=int(n_steps), dt=dt, rng=rng, batch_shape=shape)
+    z = simulate_dip(
+        body,
+        k_x,
+        sigma_e=se,
+        sigma_eta=sigma_eta,
+        sigma_v=sv,
+        n_steps=int(n_steps),
+        dt=dt,
+        rng=rng,
+        batch_shape=shape,
+    )
     rows = []
     for i, s_e in enumerate(sigma_e_values):
         for j, s_v in enumerate(sigma_v_values):
@@ -265,11 +274,18 @@ def identification_study(
                 }
                 for method, (a_d, p) in estimates.items():
                     a_cl, k_hat = gains_from_discrete(a_d, a_c, b_c, dt)
-                    rows.append({"sigma_e": float(s_e), "sigma_v": float(s_v),
-                                 "sigma_eta": float(sigma_eta), "iteration": it,
-                                 "method": method, "order": p,
-                                 "e_A": relative_error(a_cl_true, a_cl),
-                                 "e_K": relative_error(k_x, k_hat)})
+                    rows.append(
+                        {
+                            "sigma_e": float(s_e),
+                            "sigma_v": float(s_v),
+                            "sigma_eta": float(sigma_eta),
+                            "iteration": it,
+                            "method": method,
+                            "order": p,
+                            "e_A": relative_error(a_cl_true, a_cl),
+                            "e_K": relative_error(k_x, k_hat),
+                        }
+                    )
     return pd.DataFrame(rows)
 
 

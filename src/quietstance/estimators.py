@@ -241,10 +241,10 @@ def yule_walker_var(
     for i in range(p):
         for j in range(p):
             block = r[j - i] if j >= i else r[i - j].T
-            big[i * n:(i + 1) * n, j * n:(j + 1) * n] = block
+            big[i * n : (i + 1) * n, j * n : (j + 1) * n] = block
     rhs = np.concatenate([r[k] for k in range(1, p + 1)], axis=-1)
     phi = np.linalg.solve(big.T, rhs.T).T  # phi @ big = rhs
-    coefs = np.stack([phi[:, j * n:(j + 1) * n] for j in range(p)])
+    coefs = np.stack([phi[:, j * n : (j + 1) * n] for j in range(p)])
     sigma = r[0] - sum(coefs[j] @ r[j + 1].T for j in range(p))
     return coefs, sigma
 

@@ -494,3 +494,49 @@ __all__ += [
     "masani2014_sensitivity",
     "masani2014_sway",
 ]
+
+
+def lee2021_dip_heatmaps(cells: pd.DataFrame, case: str) -> Figure:
+    """Lee et al. Figs. 4-5: mean e_A and e_K (%) per (sigma_e, sigma_v); OLS on top,
+    CR below, each cell annotated. ``cells`` has columns method, error, sigma_e,
+    sigma_v and mean_value_pct for one case."""
+    methods = ["OLS", *sorted(m for m in cells["method"].unique() if m.startswith("CR"))]
+    errors = ["e_A", "e_K"]
+    fig, axes = plt.subplots(len(methods), 2, figsize=(9.5, 3.6 * len(methods)), squeeze=False)
+    for r, method in enumerate(methods):
+        for c, err in enumerate(errors):
+            sub = cells[(cells["method"] == method) & (cells["error"] == err)]
+            grid = sub.pivot(index="sigma_e", columns="sigma_v", values="mean_value_pct")
+            ax = axes[r, c]
+            image = ax.imshow(grid.to_numpy(), origin="lower", cmap="viridis", aspect="auto")
+            ax.set_xticks(range(grid.shape[1]), [f"{v:g}" for v in grid.columns], fontsize=8)
+            ax.set_yticks(range(grid.shape[0]), [f"{v:g}" for v in grid.index], fontsize=8)
+            vmax = float(np.nanmax(grid.to_numpy()))
+            for i in range(grid.shape[0]):
+                for j in range(grid.shape[1]):
+                    v = grid.to_numpy()[i, j]
+                    ax.text(
+                        j,
+                        i,
+                        f"{v:.1f}",
+                        ha="center",
+                        va="center",
+                        fontsize=7,
+                        color="white" if v < 0.6 * vmax else "black",
+                    )
+            ax.set_xlabel(r"measurement noise $\sigma_v$")
+            ax.set_ylabel(r"sensory noise $\sigma_e$")
+            label = "$e_A$" if err == "e_A" else "$e_K$"
+            ax.set_title(f"{method}: mean {label} (%)", fontsize=10)
+            fig.colorbar(image, ax=ax, shrink=0.85)
+    eta = cells["sigma_eta"].iloc[0] if "sigma_eta" in cells.columns else None
+    fig.suptitle(
+        f"Double inverted pendulum, LQR {case}"
+        + (f", $\\sigma_\\eta$ = {eta:g}" if eta is not None else ""),
+        fontsize=11,
+    )
+    fig.tight_layout()
+    return fig
+
+
+__all__ += ["lee2021_dip_heatmaps"]

@@ -25,6 +25,23 @@ lee2021:
     plot:
       dpi: 60
       fig1_clip_quantile: 0.9
+  dip:
+    seed: 3
+    body: {m1: 25.89, l1: 0.857, c1: 0.582, j1: 1.350, m2: 42.20, l2: 0.841, c2: 0.328, j2: 2.547, g: 9.81}
+    cases:
+      case1: {q_diag: [1.0, 1.0, 1.0, 1.0], r_diag: [5.0, 0.2]}
+      case2: {q_diag: [1.0, 1.0, 1.0, 1.0], r_diag: [300000.0, 3333333.3333333335]}
+    sigma_e: [0.01, 0.03]
+    sigma_eta: 0.01
+    sigma_v: [0.001, 0.005]
+    n_trials: 2
+    duration: 20.0
+    dt: 0.01
+    iterations: 2
+    m: 5
+    yw_max_order: 3
+    plot:
+      dpi: 60
 posturography:
   differentiator:
     cutoff_hz: 10.0

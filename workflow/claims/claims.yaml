@@ -83,6 +83,94 @@
   criterion: {equals: true}
   reason: at a = 0 the CR(m) error does not shrink with n_T (a ratio of zero-mean autocorrelations), and that a dominates the average
 
+# ------------------------------------------------------------ Lee et al., double pendulum
+- id: lee_dip_case1_ols_ea_low_noise
+  paper: Lee et al.
+  where: Fig. 4 (Case 1)
+  statement: "mean e_A,OLS (%) at sigma_e = sigma_eta = 0.01, sigma_v = 0.001"
+  paper_value: 284.5
+  ours: {table: results/lee2021/dip/tables/cell_means.csv, select: {case: case1, method: OLS, error: e_A, sigma_e: 0.01, sigma_v: 0.001}, column: mean_value_pct}
+  criterion: {tolerance: 20}
+  reason: "the paper's OLS error is larger at the smaller measurement noise, against its own remark that measurement noise degrades estimation; ours grows with sigma_v (see the next claim)"
+- id: lee_dip_case1_ols_ea_high_noise
+  paper: Lee et al.
+  where: Fig. 4 (Case 1)
+  statement: "mean e_A,OLS (%) at sigma_e = sigma_eta = 0.01, sigma_v = 0.005"
+  paper_value: 86.9
+  ours: {table: results/lee2021/dip/tables/cell_means.csv, select: {case: case1, method: OLS, error: e_A, sigma_e: 0.01, sigma_v: 0.005}, column: mean_value_pct}
+  criterion: {tolerance: 10}
+- id: lee_dip_case1_ols_ek_max
+  paper: Lee et al.
+  where: Fig. 4 (Case 1)
+  statement: "largest mean e_K,OLS (%) over the noise grid (about 150 %)"
+  paper_value: 150
+  ours: {table: results/lee2021/dip/tables/cell_means.csv, select: {case: case1, method: OLS, error: e_K}, column: mean_value_pct, reduce: max}
+  criterion: {tolerance: 25}
+- id: lee_dip_case1_cr_ea
+  paper: Lee et al.
+  where: Fig. 4 (Case 1)
+  statement: "CR: mean e_A (%) over all conditions (about 10 %)"
+  paper_value: 10
+  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case1, method: CR(10), error: e_A}, column: mean_value_pct}
+  criterion: {tolerance: 3}
+- id: lee_dip_case1_cr_ea_sd
+  paper: Lee et al.
+  where: Fig. 4 (Case 1)
+  statement: "CR: SD of e_A (%) over all conditions (about 9 %)"
+  paper_value: 9
+  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case1, method: CR(10), error: e_A}, column: sd_value_pct}
+  criterion: {tolerance: 3}
+- id: lee_dip_case1_cr_ek
+  paper: Lee et al.
+  where: Fig. 4 (Case 1)
+  statement: "CR: mean e_K (%) over all conditions (about 11 %)"
+  paper_value: 11
+  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case1, method: CR(10), error: e_K}, column: mean_value_pct}
+  criterion: {tolerance: 3}
+- id: lee_dip_case1_cr_ek_sd
+  paper: Lee et al.
+  where: Fig. 4 (Case 1)
+  statement: "CR: SD of e_K (%) over all conditions (about 10 %)"
+  paper_value: 10
+  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case1, method: CR(10), error: e_K}, column: sd_value_pct}
+  criterion: {tolerance: 3}
+- id: lee_dip_case2_ols_ek_max
+  paper: Lee et al.
+  where: Fig. 5 (Case 2)
+  statement: "largest mean e_K,OLS (%) over the noise grid (above 400 %)"
+  paper_value: "> 400"
+  ours: {table: results/lee2021/dip/tables/cell_means.csv, select: {case: case2, method: OLS, error: e_K}, column: mean_value_pct, reduce: max}
+  criterion: {above: 400}
+  reason: "ours peaks at the same corner (smallest sigma_e, largest sigma_v) but lower; the paper's value depends on its ten noise draws and its exact grid, which it does not list"
+- id: lee_dip_case2_cr_ea
+  paper: Lee et al.
+  where: Fig. 5 (Case 2)
+  statement: "CR: mean e_A (%) over all conditions (about 10 %)"
+  paper_value: 10
+  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case2, method: CR(10), error: e_A}, column: mean_value_pct}
+  criterion: {tolerance: 3}
+- id: lee_dip_case2_cr_ea_sd
+  paper: Lee et al.
+  where: Fig. 5 (Case 2)
+  statement: "CR: SD of e_A (%) over all conditions (about 7 %)"
+  paper_value: 7
+  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case2, method: CR(10), error: e_A}, column: sd_value_pct}
+  criterion: {tolerance: 3}
+- id: lee_dip_case2_cr_ek
+  paper: Lee et al.
+  where: Fig. 5 (Case 2)
+  statement: "CR: mean e_K (%) over all conditions (about 9 %)"
+  paper_value: 9
+  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case2, method: CR(10), error: e_K}, column: mean_value_pct}
+  criterion: {tolerance: 3}
+- id: lee_dip_case2_cr_ek_sd
+  paper: Lee et al.
+  where: Fig. 5 (Case 2)
+  statement: "CR: SD of e_K (%) over all conditions (about 6 %)"
+  paper_value: 6
+  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case2, method: CR(10), error: e_K}, column: sd_value_pct}
+  criterion: {tolerance: 3}
+
 # ------------------------------------------------------------ Masani et al., simulation
 - id: masani_sim_count
   paper: Masani et al.
@@ -223,5 +311,3 @@
 - {id: masani_exp_fig2a, paper: Masani et al., where: Fig. 2A, statement: "young vs elderly t-tests of RMS: COP disp p = 0.079, COM disp 0.927, COM vel 0.104, COP vel < 0.0001, COMaccf < 0.0001, COMaccl 0.002", paper_value: see statement, reason: "the experimental study is not built yet (issue 4)"}
 - {id: masani_exp_fig2b, paper: Masani et al., where: Fig. 2B, statement: "pooled Pearson r: 0.951, 0.717, 0.900, 0.838, 0.951, 0.606", paper_value: see statement, reason: "the experimental study is not built yet (issue 4)"}
 - {id: masani_exp_fig3, paper: Masani et al., where: Fig. 3, statement: "Eq. (1) r > 0.9 on the identity line (A, B); Eq. (2) r = 0.945 (C) and 0.501 (D), off the line", paper_value: see statement, reason: "the experimental study is not built yet (issue 4)"}
-- {id: lee_dip_case1, paper: Lee et al., where: Fig. 4, statement: "Case 1: e_A,OLS = 284.5 % (sigma_v 0.001) and 86.9 % (0.005); e_K,OLS about 150 %; CR e_A about 10 % (sd 9), e_K about 11 % (sd 10)", paper_value: see statement, reason: "the double inverted pendulum is not built yet (issue 5)"}
-- {id: lee_dip_case2, paper: Lee et al., where: Fig. 5, statement: "Case 2: e_K,OLS above 400 %; CR e_A about 10 % (sd 7), e_K about 9 % (sd 6)", paper_value: see statement, reason: "the double inverted pendulum is not built yet (issue 5)"}

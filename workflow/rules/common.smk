@@ -177,3 +177,24 @@ def claims_tables(wildcards):
     with open(os.path.join(workflow.basedir, CLAIMS_SPEC)) as fh:
         spec = yaml.safe_load(fh)
     return sorted({entry["ours"]["table"] for entry in spec if entry.get("ours")})
+
+
+def lee_dip_params(case):
+    """The DIP keys of one LQR case as plain values."""
+    dip = config["lee2021"]["dip"]
+    return {
+        "case": case,
+        "seed": int(dip["seed"]),
+        "body": {k: float(v) for k, v in dip["body"].items()},
+        "q_diag": [float(v) for v in dip["cases"][case]["q_diag"]],
+        "r_diag": [float(v) for v in dip["cases"][case]["r_diag"]],
+        "sigma_e": [float(v) for v in dip["sigma_e"]],
+        "sigma_eta": float(dip["sigma_eta"]),
+        "sigma_v": [float(v) for v in dip["sigma_v"]],
+        "n_trials": int(dip["n_trials"]),
+        "duration": float(dip["duration"]),
+        "dt": float(dip["dt"]),
+        "iterations": int(dip["iterations"]),
+        "m": int(dip["m"]),
+        "yw_max_order": int(dip["yw_max_order"]),
+    }

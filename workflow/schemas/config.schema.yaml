@@ -31,8 +31,65 @@ properties:
     description: Lee, Zhang & Hogan, "Identifying Human Postural Dynamics and Control from Unperturbed Balance".
     type: object
     additionalProperties: false
-    required: [scalar]
+    required: [scalar, dip]
     properties:
+      dip:
+        description: >
+          The double inverted pendulum under LQR control ("Numerical Simulation: Balance
+          Model"): the nonlinear model simulated by semi-implicit Euler from rest at
+          upright, tau = -K_x (x + e) + eta, measurements z = x + v; A_cl and K_x identified
+          by OLS, CR(m) and Yule-Walker, scored by Eqs. (19)-(20).
+        type: object
+        additionalProperties: false
+        required: [seed, body, cases, sigma_e, sigma_eta, sigma_v, n_trials, duration, dt, iterations, m, yw_max_order, plot]
+        properties:
+          seed: {description: "Root seed (not from the paper); each case draws from SeedSequence(seed, spawn_key=(case)).", type: integer, minimum: 0, default: 20210701}
+          body:
+            description: "Table 1: link masses m (kg), lengths l and COM distances c from the proximal joint (m), inertias j about the COM (kg m^2), g (m/s^2)."
+            type: object
+            additionalProperties: false
+            required: [m1, l1, c1, j1, m2, l2, c2, j2, g]
+            properties:
+              m1: {description: "Mass of link 1 (kg), Table 1.", $ref: "#/$defs/positive_number", default: 25.89}
+              l1: {description: "Length of link 1 (m), Table 1.", $ref: "#/$defs/positive_number", default: 0.857}
+              c1: {description: "COM of link 1 from the ankle (m), Table 1.", $ref: "#/$defs/positive_number", default: 0.582}
+              j1: {description: "Inertia of link 1 about its COM (kg m^2), Table 1.", $ref: "#/$defs/positive_number", default: 1.35}
+              m2: {description: "Mass of link 2 (kg), Table 1.", $ref: "#/$defs/positive_number", default: 42.2}
+              l2: {description: "Length of link 2 (m), Table 1.", $ref: "#/$defs/positive_number", default: 0.841}
+              c2: {description: "COM of link 2 from the hip (m), Table 1.", $ref: "#/$defs/positive_number", default: 0.328}
+              j2: {description: "Inertia of link 2 about its COM (kg m^2), Table 1.", $ref: "#/$defs/positive_number", default: 2.547}
+              g: {description: "Gravitational acceleration (m/s^2), Table 1.", $ref: "#/$defs/positive_number", default: 9.81}
+            default: {m1: 25.89, l1: 0.857, c1: 0.582, j1: 1.350, m2: 42.20, l2: 0.841, c2: 0.328, j2: 2.547, g: 9.81}
+          cases:
+            description: "The LQR weights of the two cases (\"Stabilizing Controller\"): diagonals of Q (4) and R (2). Case 1: Q = I4, R = diag(5, 1/5); Case 2: Q = I4, R = 1e6 diag(0.3, 10/3)."
+            type: object
+            minProperties: 1
+            additionalProperties:
+              type: object
+              additionalProperties: false
+              required: [q_diag, r_diag]
+              properties:
+                q_diag: {type: array, minItems: 4, maxItems: 4, items: {$ref: "#/$defs/positive_number"}}
+                r_diag: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/positive_number"}}
+            default:
+              case1: {q_diag: [1.0, 1.0, 1.0, 1.0], r_diag: [5.0, 0.2]}
+              case2: {q_diag: [1.0, 1.0, 1.0, 1.0], r_diag: [300000.0, 3333333.3333333335]}
+          sigma_e: {description: "Sensory noise SDs sigma_e (rad, rad/s), Table 2: [0.01, 0.03]; the default grid has 5 values.", type: array, minItems: 1, items: {type: number, minimum: 0}, default: [0.01, 0.015, 0.02, 0.025, 0.03]}
+          sigma_eta: {description: "Motor noise SD sigma_eta (N m), Table 2.", type: number, minimum: 0, default: 0.01}
+          sigma_v: {description: "Measurement noise SDs sigma_v (rad, rad/s), Table 2: [0.001, 0.005]; the default grid has 5 values.", type: array, minItems: 1, items: {type: number, minimum: 0}, default: [0.001, 0.002, 0.003, 0.004, 0.005]}
+          n_trials: {description: "Trials per estimate n_T (\"Simulation Setup\": 5).", $ref: "#/$defs/positive_int", default: 5}
+          duration: {description: "Trial length (s) (\"Simulation Setup\": 90 s).", $ref: "#/$defs/positive_number", default: 90.0}
+          dt: {description: "Semi-implicit Euler step and sampling interval (s) (\"Simulation Setup\": 0.01 s).", $ref: "#/$defs/positive_number", default: 0.01}
+          iterations: {description: "Iterations per noise combination (\"Simulation Setup\": 10).", $ref: "#/$defs/positive_int", default: 10}
+          m: {description: "The m of CR(m); not from the paper, which does not say; 10 as its scalar study recommends (Fig. 2).", $ref: "#/$defs/positive_int", default: 10}
+          yw_max_order: {description: "Largest VAR order tried by the Yule-Walker AIC selection (appendix); not from the paper.", $ref: "#/$defs/positive_int", default: 10}
+          plot:
+            description: Figure style only (not from the paper).
+            type: object
+            additionalProperties: false
+            required: [dpi]
+            properties:
+              dpi: {description: "Resolution of the PNG figures (dots per inch); not from the paper.", type: integer, minimum: 50, maximum: 1200, default: 200}
       scalar:
         description: >
           The scalar system of Eq. (14), x[t+1] = a x[t] + g w[t], z[t] = h x[t] + v[t],
