@@ -12,6 +12,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/lee2021_scalar.smk"
 include: "workflow/rules/lee2021_dip.smk"
 include: "workflow/rules/masani2014_simulation.smk"
+include: "workflow/rules/masani2014_experiment.smk"
 include: "workflow/rules/claims.smk"
 
 
@@ -21,5 +22,6 @@ rule all:
         LEE2021_SCALAR_OUTPUTS,
         LEE2021_DIP_OUTPUTS,
         MASANI2014_SIMULATION_OUTPUTS,
+        MASANI2014_EXPERIMENT_OUTPUTS,
         "results/claims.md",
         "results/claims.csv",

@@ -109,3 +109,60 @@ masani2014:
       scales: [0.25, 1.0, 4.0]
     plot:
       dpi: 200
+  experiment:
+    # Masani et al. 2014, Section 2.1: rebuilt on a synthetic cohort measured by
+    # simulated sensors (source: synthetic), or run on real recordings (source: a folder).
+    source: synthetic
+    seed: 20140201
+    groups:
+      young:
+        n: 27
+        n_female: 14
+        age: [27.2, 4.5]
+        height_cm: [168.0, 9.0]
+        weight_kg: [62.3, 10.9]
+        gains:
+          kp: [100.0, 40.0]
+          ki: [100.0, 40.0]
+          kd: [200.0, 40.0]
+          k: [600.0, 100.0]
+          inv_omega_n: [0.1, 0.01]
+        noise_sd:
+          n1: [0.005, 0.3]
+          n2: [4.5, 0.3]
+          n3: [0.2, 0.3]
+      elderly:
+        n: 23
+        n_female: 12
+        age: [66.2, 5.0]
+        height_cm: [157.0, 7.0]
+        weight_kg: [59.3, 8.4]
+        gains:
+          kp: [100.0, 40.0]
+          ki: [100.0, 40.0]
+          kd: [200.0, 40.0]
+          k: [600.0, 100.0]
+          inv_omega_n: [0.1, 0.01]
+        noise_sd:
+          n1: [0.005, 0.3]
+          n2: [4.5, 0.3]
+          n3: [0.5, 0.3]
+    body:
+      laser_height_fraction: 0.59
+      deviation_sd: {m: 0.01, h: 0.02, k: 0.05}
+    noise_time_constants: [100.0, 100.0, 0.25]
+    protocol:
+      n_trials: 5
+      duration: 90.0
+      transient: 20.0
+      fs: 1000.0
+      format: parquet
+    sensors:
+      cop_ap: 5.0e-5
+      f_ap: 0.02
+      laser_d: 1.0e-5
+    analysis:
+      discard_s: 0.5
+      min_duration_s: 10.0
+    plot:
+      dpi: 200

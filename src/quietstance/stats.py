@@ -116,3 +116,69 @@ def dominance_order(wide: pd.DataFrame, pairs: pd.DataFrame) -> tuple[list[str],
     strict = all(above(hi, lo) for hi, lo in itertools.combinations(order, 2))
     top = all(above(order[0], lo) for lo in order[1:])
     return order, strict, top
+
+
+def group_tests(
+    table: pd.DataFrame, measures: Sequence[str], group: str, levels: tuple[str, str]
+) -> pd.DataFrame:
+    """Two-sample t-tests of each measure between two groups (Masani et al., Fig. 2A).
+
+    Student's t-test (equal variances, as the paper) and Welch's beside it; one row per
+    measure with each group's n, mean and SD.
+    """
+    a, b = (table[table[group] == level] for level in levels)
+    rows = []
+    for col in measures:
+        student = sps.ttest_ind(a[col], b[col], equal_var=True)
+        welch = sps.ttest_ind(a[col], b[col], equal_var=False)
+        rows.append(
+            {
+                "measure": col,
+                f"n_{levels[0]}": len(a),
+                f"mean_{levels[0]}": float(a[col].mean()),
+                f"sd_{levels[0]}": float(a[col].std(ddof=1)),
+                f"n_{levels[1]}": len(b),
+                f"mean_{levels[1]}": float(b[col].mean()),
+                f"sd_{levels[1]}": float(b[col].std(ddof=1)),
+                "t_student": float(student.statistic),
+                "p_student": float(student.pvalue),
+                "t_welch": float(welch.statistic),
+                "p_welch": float(welch.pvalue),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def regressions(table: pd.DataFrame, pairs: Sequence[tuple[str, str, str]]) -> pd.DataFrame:
+    """OLS y = intercept + slope x (statsmodels) with 95 % CIs and Pearson r, per pair.
+
+    ``identity_in_ci`` says whether slope 1 and intercept 0 both lie in their CIs.
+    """
+    import statsmodels.api as sm
+
+    rows = []
+    for label, x, y in pairs:
+        fit = sm.OLS(table[y].to_numpy(float), sm.add_constant(table[x].to_numpy(float))).fit()
+        ci = fit.conf_int(0.05)
+        r = sps.pearsonr(table[x], table[y])
+        rows.append(
+            {
+                "pair": label,
+                "x": x,
+                "y": y,
+                "n": int(fit.nobs),
+                "intercept": float(fit.params[0]),
+                "intercept_ci_low": float(ci[0, 0]),
+                "intercept_ci_high": float(ci[0, 1]),
+                "slope": float(fit.params[1]),
+                "slope_ci_low": float(ci[1, 0]),
+                "slope_ci_high": float(ci[1, 1]),
+                "r": float(r.statistic),
+                "p": float(r.pvalue),
+                "identity_in_ci": bool(ci[1, 0] <= 1 <= ci[1, 1] and ci[0, 0] <= 0 <= ci[0, 1]),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+__all__ += ["group_tests", "regressions"]

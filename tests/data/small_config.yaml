@@ -97,3 +97,58 @@ masani2014:
       scales: [0.5, 2.0]
     plot:
       dpi: 60
+  experiment:
+    source: synthetic
+    seed: 5
+    groups:
+      young:
+        n: 3
+        n_female: 1
+        age: [27.2, 4.5]
+        height_cm: [168.0, 9.0]
+        weight_kg: [62.3, 10.9]
+        gains:
+          kp: [100.0, 40.0]
+          ki: [100.0, 40.0]
+          kd: [200.0, 40.0]
+          k: [600.0, 100.0]
+          inv_omega_n: [0.1, 0.01]
+        noise_sd:
+          n1: [0.005, 0.3]
+          n2: [4.5, 0.3]
+          n3: [0.2, 0.3]
+      elderly:
+        n: 3
+        n_female: 2
+        age: [66.2, 5.0]
+        height_cm: [157.0, 7.0]
+        weight_kg: [59.3, 8.4]
+        gains:
+          kp: [100.0, 40.0]
+          ki: [100.0, 40.0]
+          kd: [200.0, 40.0]
+          k: [600.0, 100.0]
+          inv_omega_n: [0.1, 0.01]
+        noise_sd:
+          n1: [0.005, 0.3]
+          n2: [4.5, 0.3]
+          n3: [0.5, 0.3]
+    body:
+      laser_height_fraction: 0.59
+      deviation_sd: {m: 0.01, h: 0.02, k: 0.05}
+    noise_time_constants: [100.0, 100.0, 0.25]
+    protocol:
+      n_trials: 2
+      duration: 12.0
+      transient: 3.0
+      fs: 1000.0
+      format: csv
+    sensors:
+      cop_ap: 5.0e-5
+      f_ap: 0.02
+      laser_d: 1.0e-5
+    analysis:
+      discard_s: 0.5
+      min_duration_s: 10.0
+    plot:
+      dpi: 60

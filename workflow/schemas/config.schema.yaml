@@ -287,8 +287,139 @@ properties:
     description: Masani, Vette, Abe & Nakazawa 2014, "Center of pressure velocity reflects body acceleration rather than body velocity during quiet standing".
     type: object
     additionalProperties: false
-    required: [simulation]
+    required: [simulation, experiment]
     properties:
+      experiment:
+        description: >
+          The experimental study (Section 2.1, Figs. 2-3), rebuilt on a synthetic cohort
+          (27 young, 23 elderly) measured by simulated sensors, or run on real recordings.
+        type: object
+        additionalProperties: false
+        required: [source, seed, groups, body, noise_time_constants, protocol, sensors, analysis, plot]
+        properties:
+          source:
+            description: >
+              "synthetic" (the default: simulate the cohort) or the path of a folder of real
+              recordings in the format of quietstance.recordings (subjects.csv and
+              <id>_trial<k>.csv/.parquet); not from the paper.
+            type: string
+            minLength: 1
+            default: synthetic
+          seed: {description: "Root seed of the synthetic cohort (not from the paper).", type: integer, minimum: 0, default: 20140201}
+          groups:
+            description: >
+              The groups of Section 2.1.1 (size, women, age, height and weight means and
+              SDs) and, not from the paper, each group's controller and noise
+              distributions: gains as [mean, SD] (Kp, Ki N m/rad and N m/(rad s), Kd N m s/rad,
+              K N m/rad, 1/wn s), noise SDs as [median, log-SD] (n1 rad, n2 and n3 N m). The
+              group difference is an input with a physiological rationale: older adults'
+              torque is less steady (larger force fluctuations at the same effort, as in
+              force-steadiness studies), so the fast neuro-mechanical noise n3 is 2.5 times
+              larger in the elderly; gains and slow noises are the same. The analysis never
+              sees these values. Each gain draw is screened (and redrawn if rejected).
+            type: object
+            minProperties: 1
+            additionalProperties:
+              type: object
+              additionalProperties: false
+              required: [n, n_female, age, height_cm, weight_kg, gains, noise_sd]
+              properties:
+                n: {type: integer, minimum: 1}
+                n_female: {type: integer, minimum: 0}
+                age: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
+                height_cm: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
+                weight_kg: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
+                gains:
+                  type: object
+                  additionalProperties: false
+                  required: [kp, ki, kd, k, inv_omega_n]
+                  properties:
+                    kp: {type: array, minItems: 2, maxItems: 2, items: {type: number}}
+                    ki: {type: array, minItems: 2, maxItems: 2, items: {type: number}}
+                    kd: {type: array, minItems: 2, maxItems: 2, items: {type: number}}
+                    k: {type: array, minItems: 2, maxItems: 2, items: {type: number}}
+                    inv_omega_n: {type: array, minItems: 2, maxItems: 2, items: {type: number}}
+                noise_sd:
+                  type: object
+                  additionalProperties: false
+                  required: [n1, n2, n3]
+                  properties:
+                    n1: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
+                    n2: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
+                    n3: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
+          body:
+            description: The synthetic subjects' true bodies (not from the paper).
+            type: object
+            additionalProperties: false
+            required: [laser_height_fraction, deviation_sd]
+            properties:
+              laser_height_fraction:
+                description: >
+                  Height of the laser (at the third lumbar vertebra) as a fraction of body
+                  height; not from the paper. L3 lies about 0.59 H above the floor (just above
+                  the body COM at 0.55 H in standard segment tables).
+                type: number
+                exclusiveMinimum: 0
+                exclusiveMaximum: 1
+                default: 0.59
+              deviation_sd:
+                description: >
+                  Relative SDs of each subject's true m, h and shape factor k from the
+                  regressions of Section 2.1.3 (m = 0.971 M, h = 0.520 H, k = 1.32); not from
+                  the paper: 1 %, 2 % and 5 %, the scatter of such regressions in the
+                  anthropometric literature. Set to 0 for exact anthropometry.
+                type: object
+                additionalProperties: false
+                required: [m, h, k]
+                properties:
+                  m: {description: "SD of the true/estimated moving mass ratio; not from the paper.", type: number, minimum: 0, default: 0.01}
+                  h: {description: "SD of the true/estimated COM height ratio; not from the paper.", type: number, minimum: 0, default: 0.02}
+                  k: {description: "SD of the true/estimated shape factor ratio; not from the paper.", type: number, minimum: 0, default: 0.05}
+          noise_time_constants:
+            description: The time constants (s) of n1, n2, n3 for the cohort, the middle level of Appendix 2; not from the paper's experiment.
+            type: array
+            minItems: 3
+            maxItems: 3
+            items: {$ref: "#/$defs/positive_number"}
+            default: [100.0, 100.0, 0.25]
+          protocol:
+            description: Section 2.1.2 - five 90 s trials sampled at 1 kHz.
+            type: object
+            additionalProperties: false
+            required: [n_trials, duration, transient, fs, format]
+            properties:
+              n_trials: {description: "Trials per subject (Section 2.1.2: 5).", $ref: "#/$defs/positive_int", default: 5}
+              duration: {description: "Trial length (s) (Section 2.1.2: 90 s).", $ref: "#/$defs/positive_number", default: 90.0}
+              transient: {description: "Simulated before each recorded trial (s) and discarded; not from the paper.", type: number, minimum: 0, default: 20.0}
+              fs: {description: "Sampling rate (Hz) (Section 2.1.2: 1 kHz); the real recordings must use it too.", $ref: "#/$defs/positive_number", default: 1000.0}
+              format: {description: "File format of the synthetic recordings; not from the paper.", enum: [parquet, csv], default: parquet}
+          sensors:
+            description: >
+              White sensor noise SDs (not from the paper): COP 0.05 mm and horizontal force
+              0.02 N, the noise floor of a Kistler 9281B piezoelectric plate with a body on
+              it; laser 10 um, the resolution class of a Keyence LK-500.
+            type: object
+            additionalProperties: false
+            required: [cop_ap, f_ap, laser_d]
+            properties:
+              cop_ap: {description: "COP noise SD (m); not from the paper (see above).", type: number, minimum: 0, default: 5.0e-5}
+              f_ap: {description: "Horizontal force noise SD (N); not from the paper (see above).", type: number, minimum: 0, default: 0.02}
+              laser_d: {description: "Laser displacement noise SD (m); not from the paper (see above).", type: number, minimum: 0, default: 1.0e-5}
+          analysis:
+            description: The analysis of Section 2.1.3.
+            type: object
+            additionalProperties: false
+            required: [discard_s, min_duration_s]
+            properties:
+              discard_s: {description: "Seconds left out at the start of every derived series (the differentiator's start-up); not from the paper.", type: number, minimum: 0, default: 0.5}
+              min_duration_s: {description: "Shortest trial the analysis accepts (s); not from the paper.", $ref: "#/$defs/positive_number", default: 10.0}
+          plot:
+            description: Figure style only (not from the paper).
+            type: object
+            additionalProperties: false
+            required: [dpi]
+            properties:
+              dpi: {description: "Resolution of the PNG figures (dots per inch); not from the paper.", type: integer, minimum: 50, maximum: 1200, default: 200}
       simulation:
         description: The simulation study (Section 2.2, Fig. 1, Appendix 2).
         type: object

@@ -1,0 +1,186 @@
+"""The experimental analysis: Eqs. (1)-(2) on noise-free synthetic data, the recording
+format's validation, and the statistics against independent recomputation."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+from scipy import stats as sps
+
+from quietstance.cohort import draw_cohort, record_subject, write_recordings
+from quietstance.posturography import Differentiator
+from quietstance.recordings import (
+    Anthropometry,
+    RecordingError,
+    analyse_recordings,
+    analyse_trial,
+    anthropometry,
+)
+from quietstance.stats import group_tests, regressions
+
+GROUP = {
+    "n": 2,
+    "n_female": 1,
+    "age": [30.0, 3.0],
+    "height_cm": [170.0, 5.0],
+    "weight_kg": [65.0, 5.0],
+    "gains": {
+        "kp": [100.0, 20.0],
+        "ki": [100.0, 20.0],
+        "kd": [200.0, 20.0],
+        "k": [600.0, 50.0],
+        "inv_omega_n": [0.1, 0.005],
+    },
+    "noise_sd": {"n1": [0.005, 0.2], "n2": [4.5, 0.2], "n3": [0.3, 0.2]},
+}
+SCREEN = {"phase_margin_deg": 5.0, "gain_margin_db": 2.0, "gain_margin_reading": "upper"}
+
+
+def _cohort(deviation=0.0):
+    body = {
+        "b": 5.0,
+        "tau": 0.08,
+        "laser_height_fraction": 0.59,
+        "deviation_sd": {"m": deviation, "h": deviation, "k": deviation},
+    }
+    return draw_cohort({"young": GROUP, "elderly": GROUP}, body, SCREEN, seed=3)
+
+
+def _record(cohort, sensors, duration=12.0, n_trials=1):
+    return {
+        s["id"]: record_subject(
+            s,
+            i,
+            n_trials=n_trials,
+            duration=duration,
+            transient=3.0,
+            fs=1000.0,
+            b=5.0,
+            tau=0.08,
+            noise_taus=[100.0, 100.0, 0.25],
+            sensor_sd=sensors,
+            seed=1,
+            differentiator=Differentiator(),
+        )
+        for i, (_, s) in enumerate(cohort.iterrows())
+    }
+
+
+NO_NOISE = {"cop_ap": 0.0, "f_ap": 0.0, "laser_d": 0.0}
+
+
+def test_eqs_1_and_2_hold_on_noise_free_data_with_exact_anthropometry():
+    cohort = _cohort(deviation=0.0)
+    trials = _record(cohort, NO_NOISE)
+    for _, s in cohort.iterrows():
+        exact = Anthropometry(m=s["true_m"], h=s["true_h"], inertia=s["true_inertia"])
+        out = analyse_trial(trials[s["id"]][0], s, 1000.0, Differentiator(), 0.5, exact=exact)
+        assert out["eq1_f_rms_mm"] == pytest.approx(out["cop_disp_rms_mm"], rel=0.01)
+        assert out["eq2_f_rms_mm_s"] == pytest.approx(out["cop_vel_rms_mm_s"], rel=0.01)
+
+
+def test_the_regressions_are_the_papers_anthropometry():
+    body = anthropometry(70.0, 1.75)
+    assert body.m == pytest.approx(0.971 * 70)
+    assert body.h == pytest.approx(0.52 * 1.75)
+    assert body.inertia / (body.m * body.h**2) == pytest.approx(1.32, rel=0.01)
+
+
+def test_cohort_draws_are_screened_and_deviate_from_the_regressions():
+    cohort = _cohort(deviation=0.05)
+    assert len(cohort) == 4 and (cohort["draws"] >= 1).all()
+    ratio = cohort["true_h"] / (0.52 * cohort["height"])
+    assert not np.allclose(ratio, 1.0)
+    assert list(cohort["sex"]) == ["F", "M", "F", "M"]
+
+
+@pytest.fixture(scope="module")
+def folder(tmp_path_factory):
+    path = tmp_path_factory.mktemp("recordings")
+    cohort = _cohort(0.02)
+    write_recordings(
+        path, cohort, _record(cohort, {"cop_ap": 5e-5, "f_ap": 0.02, "laser_d": 1e-5}), fmt="csv"
+    )
+    return path
+
+
+def _analyse(path):
+    return analyse_recordings(
+        path,
+        groups=["young", "elderly"],
+        fs=1000.0,
+        differentiator=Differentiator(),
+        discard=0.5,
+        min_duration=10.0,
+    )
+
+
+def test_analysis_reads_the_format(folder):
+    per_trial, per_subject = _analyse(folder)
+    assert len(per_trial) == 4 and len(per_subject) == 4
+    assert (per_subject["cop_vel_rms_mm_s"] > 0).all()
+
+
+def _copy(folder, tmp_path):
+    import shutil
+
+    target = tmp_path / "copy"
+    shutil.copytree(folder, target)
+    return target
+
+
+@pytest.mark.parametrize(
+    ("damage", "words"),
+    [
+        (lambda t: t.drop(columns="f_ap"), "missing column(s) ['f_ap']"),
+        (
+            lambda t: t.assign(cop_ap=t["cop_ap"].where(t.index != 5, np.nan)),
+            "column 'cop_ap' has 1 NaN",
+        ),
+        (lambda t: t.assign(time=t["time"] * 2), "not sampled uniformly at 1000 Hz"),
+        (lambda t: t.iloc[:3000], "shorter than the 10 s"),
+    ],
+    ids=["missing-column", "nan", "wrong-rate", "too-short"],
+)
+def test_bad_trials_are_refused_naming_the_file_and_column(folder, tmp_path, damage, words):
+    target = _copy(folder, tmp_path)
+    path = target / "Y01_trial1.csv"
+    damage(pd.read_csv(path)).to_csv(path, index=False)
+    with pytest.raises(RecordingError, match="Y01_trial1.csv") as err:
+        _analyse(target)
+    assert words in str(err.value)
+
+
+def test_subject_without_trials_and_unknown_group_are_refused(folder, tmp_path):
+    target = _copy(folder, tmp_path)
+    (target / "E02_trial1.csv").unlink()
+    with pytest.raises(RecordingError, match=r"subject\(s\) \['E02'\]"):
+        _analyse(target)
+    target = _copy(folder, tmp_path / "b")
+    subjects = pd.read_csv(target / "subjects.csv")
+    subjects.loc[0, "group"] = "teen"
+    subjects.to_csv(target / "subjects.csv", index=False)
+    with pytest.raises(RecordingError, match="unknown group"):
+        _analyse(target)
+
+
+def test_group_tests_and_regressions_match_independent_formulas():
+    rng = np.random.default_rng(0)
+    table = pd.DataFrame(
+        {"g": ["a"] * 20 + ["b"] * 15, "x": np.r_[rng.normal(1, 1, 20), rng.normal(2, 2, 15)]}
+    )
+    table["y"] = 0.8 * table["x"] + rng.normal(0, 0.3, len(table))
+    out = group_tests(table, ["x"], "g", ("a", "b")).iloc[0]
+    a, b = table.loc[table.g == "a", "x"], table.loc[table.g == "b", "x"]
+    sp = np.sqrt(((len(a) - 1) * a.var() + (len(b) - 1) * b.var()) / (len(a) + len(b) - 2))
+    t = (a.mean() - b.mean()) / (sp * np.sqrt(1 / len(a) + 1 / len(b)))
+    assert out["t_student"] == pytest.approx(t, rel=1e-10)
+    assert out["p_student"] == pytest.approx(2 * sps.t.sf(abs(t), len(a) + len(b) - 2), rel=1e-8)
+    reg = regressions(table, [("xy", "x", "y")]).iloc[0]
+    lin = sps.linregress(table["x"], table["y"])
+    assert reg["slope"] == pytest.approx(lin.slope, rel=1e-10)
+    assert reg["intercept"] == pytest.approx(lin.intercept, rel=1e-10)
+    half = sps.t.ppf(0.975, len(table) - 2) * lin.stderr
+    assert reg["slope_ci_low"] == pytest.approx(lin.slope - half, rel=1e-8)
+    assert reg["r"] == pytest.approx(lin.rvalue, rel=1e-10)

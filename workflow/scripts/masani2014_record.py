@@ -1,0 +1,44 @@
+"""Masani et al. Section 2.1.2: simulate and measure every trial of the cohort."""
+
+import shutil
+import time
+from pathlib import Path
+
+import pandas as pd
+
+from quietstance.cohort import record_subject, write_subjects, write_trials
+from quietstance.io import setup_logging
+from quietstance.posturography import Differentiator
+
+log = setup_logging(snakemake.log[0])
+cohort = pd.read_csv(snakemake.input.cohort, dtype={"id": str})
+protocol, p = snakemake.params.protocol, snakemake.params
+started = time.perf_counter()
+out = Path(snakemake.output.recordings)
+tmp = out.with_name(out.name + ".partial")  # renamed into place only once complete
+shutil.rmtree(tmp, ignore_errors=True)
+write_subjects(tmp, cohort)
+n_written = 0
+for key, (_, subject) in enumerate(cohort.iterrows()):
+    trials = record_subject(
+        subject,
+        key,
+        n_trials=int(protocol["n_trials"]),
+        duration=float(protocol["duration"]),
+        transient=float(protocol["transient"]),
+        fs=float(protocol["fs"]),
+        b=p.b,
+        tau=p.tau,
+        noise_taus=p.noise_time_constants,
+        sensor_sd=p.sensors,
+        seed=p.seed,
+        differentiator=Differentiator(**p.differentiator),
+    )
+    write_trials(tmp, subject["id"], trials, fmt=protocol["format"])  # memory: one subject
+    n_written += len(trials)
+    if (key + 1) % 10 == 0 or key + 1 == len(cohort):
+        log.info(
+            "%d/%d subjects recorded in %.0f s", key + 1, len(cohort), time.perf_counter() - started
+        )
+tmp.rename(out)
+log.info("wrote %d trials to %s", n_written, out)
