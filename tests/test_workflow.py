@@ -143,6 +143,59 @@ def test_dip_outputs_exist_and_are_sane(small_run):
     assert (errors["e_A"] > 0).all()
 
 
+def test_experiment_outputs_exist_and_are_sane(small_run):
+    exp = small_run / "results/masani2014/experiment"
+    for fig in ("fig2", "fig3"):
+        assert (exp / "figures" / f"{fig}.png").read_bytes().startswith(b"\x89PNG")
+    ttests = pd.read_csv(exp / "tables" / "fig2_ttests.csv")
+    assert len(ttests) == 6 and ttests["p_student"].between(0, 1).all()
+    subjects = pd.read_csv(exp / "tables" / "subject_rms.csv")
+    assert len(subjects) == 6
+    assert len(list((exp / "recordings").glob("*_trial*.csv"))) == 12
+
+
+def _real_dataset(small_run, folder, damage=None):
+    """A folder in the real-recording format, built from the small run's recordings."""
+    source = small_run / "results/masani2014/experiment/recordings"
+    shutil.copytree(source, folder)
+    if damage:
+        path = folder / "Y01_trial2.csv"
+        damage(pd.read_csv(path)).to_csv(path, index=False)
+    return folder
+
+
+EXPERIMENT_TARGETS = [
+    "results/masani2014/experiment/tables/fig2_ttests.csv",
+    "results/masani2014/experiment/figures/fig3.png",
+]
+
+
+def test_the_analysis_runs_on_real_recordings_through_snakemake(small_run, tmp_path):
+    data = _real_dataset(small_run, tmp_path / "lab_data")
+    cfg = small_config()
+    cfg["masani2014"]["experiment"]["source"] = str(data)
+    workdir = make_workdir(tmp_path / "run", cfg)
+    snakemake(workdir, "-j2", *EXPERIMENT_TARGETS)
+    ours = pd.read_csv(workdir / EXPERIMENT_TARGETS[0])
+    ref = pd.read_csv(small_run / EXPERIMENT_TARGETS[0])
+    pd.testing.assert_frame_equal(ours, ref)  # the same data give the same analysis
+    assert not (workdir / "results/masani2014/experiment/recordings").exists()
+
+
+def test_bad_recordings_stop_the_analysis_naming_file_and_column(small_run, tmp_path):
+    data = _real_dataset(
+        small_run, tmp_path / "lab_data", damage=lambda t: t.drop(columns="laser_d")
+    )
+    cfg = small_config()
+    cfg["masani2014"]["experiment"]["source"] = str(data)
+    workdir = make_workdir(tmp_path / "run", cfg)
+    proc = snakemake(workdir, "-j1", *EXPERIMENT_TARGETS, check=False)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert "Y01_trial2.csv" in out and "laser_d" in out, out
+    assert not (workdir / "results/masani2014/experiment/tables/subject_rms.csv").exists()
+
+
 def test_claims_are_judged(small_run):
     claims = pd.read_csv(small_run / "results" / "claims.csv")
     spec = yaml.safe_load((REPO / "workflow/claims/claims.yaml").read_text())

@@ -585,7 +585,7 @@ def masani2014_fig2(
         )
         ax.tick_params(labelsize=7)
         if i == 0:
-            ax.set_ylabel("RMS (A)", fontsize=9)
+            ax.set_ylabel("RMS", fontsize=9)
     for i, (_, row) in enumerate(corr.iterrows()):
         ax = fig.add_subplot(top[1, i])
         for j, g in enumerate(groups):

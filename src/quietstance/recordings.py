@@ -6,8 +6,15 @@ Format (a folder):
 * ``subjects.csv`` -- one row per subject: ``id``, ``group``, ``sex``, ``age`` (years),
   ``mass`` (kg), ``height`` (m), ``laser_height`` (m, of the laser displacement sensor);
 * one file per trial, ``<id>_trial<k>.csv`` or ``.parquet``, with columns ``time`` (s),
-  ``cop_ap`` (m, anteroposterior COP), ``f_ap`` (N, horizontal AP ground reaction) and
-  ``laser_d`` (m, horizontal displacement at the laser's height), at a uniform rate.
+  ``cop_ap`` (m, anteroposterior COP), ``f_ap`` (N, horizontal AP ground reaction force
+  on the body) and ``laser_d`` (m, horizontal displacement of the body at the laser's
+  height), at a uniform rate; all positive forward (anterior).
+
+Signs: with f_ap the force on the body, f_ap = m x_COM'' and the inverted pendulum
+(Appendix 1, I theta'' = m g h theta - TQ, TQ = m g x_COP) gives
+x_COP = x_COM - x_COM'' I / (m g h). The paper prints Eq. (1) with "+": its COMaccf is
+the force the body exerts on the plate, of the opposite sign. A force plate's raw
+horizontal channel is that plate force: negate it when building ``f_ap``.
 
 Analysis per trial: m = 0.971 M, h = 0.520 H, I = 0.347 M H^2; COM = d h / h_laser;
 velocities by the shared differentiator D; COMaccf = f_AP / m; COMaccl = D(COM vel);
@@ -188,10 +195,12 @@ def analyse_trial(
         "com_acc_l_rms_mm_s2": acc_l,
         "dcom_acc_f_rms_mm_s3": dacc_f,
         "dcom_acc_l_rms_mm_s3": dacc_l,
-        "eq1_f_rms_mm": com + acc_f * ratio,
-        "eq1_l_rms_mm": com + acc_l * ratio,
-        "eq2_f_rms_mm_s": com_vel + dacc_f * ratio,
-        "eq2_l_rms_mm_s": com_vel + dacc_l * ratio,
+        # Eq. (1), x_COP = x_COM - x_COM'' I/(m g h), and its derivative Eq. (2), in this
+        # format's signs (module doc: the paper's "+" is the sign of the plate's force)
+        "eq1_f_rms_mm": com - acc_f * ratio,
+        "eq1_l_rms_mm": com - acc_l * ratio,
+        "eq2_f_rms_mm_s": com_vel - dacc_f * ratio,
+        "eq2_l_rms_mm_s": com_vel - dacc_l * ratio,
     }
     start = int(round(discard * fs))
     return {name: float(rms(v[start:])) * MEASURES[name] for name, v in series.items()}

@@ -308,6 +308,136 @@
   criterion: {equals: "dTQ - B, dTQ - Kd"}
 
 # ------------------------------------------------------------ not built yet
-- {id: masani_exp_fig2a, paper: Masani et al., where: Fig. 2A, statement: "young vs elderly t-tests of RMS: COP disp p = 0.079, COM disp 0.927, COM vel 0.104, COP vel < 0.0001, COMaccf < 0.0001, COMaccl 0.002", paper_value: see statement, reason: "the experimental study is not built yet (issue 4)"}
-- {id: masani_exp_fig2b, paper: Masani et al., where: Fig. 2B, statement: "pooled Pearson r: 0.951, 0.717, 0.900, 0.838, 0.951, 0.606", paper_value: see statement, reason: "the experimental study is not built yet (issue 4)"}
-- {id: masani_exp_fig3, paper: Masani et al., where: Fig. 3, statement: "Eq. (1) r > 0.9 on the identity line (A, B); Eq. (2) r = 0.945 (C) and 0.501 (D), off the line", paper_value: see statement, reason: "the experimental study is not built yet (issue 4)"}
+- id: masani_exp_ttest_cop_disp
+  paper: Masani et al.
+  where: Fig. 2A
+  statement: "young vs elderly t-test on the RMS of COP displacement (Student)"
+  paper_value: "0.079 (n.s.)"
+  ours: {table: results/masani2014/experiment/tables/fig2_ttests.csv, select: {measure: cop_disp_rms_mm}, column: p_student}
+  criterion: {above: 0.05}
+- id: masani_exp_ttest_com_disp
+  paper: Masani et al.
+  where: Fig. 2A
+  statement: "young vs elderly t-test on the RMS of COM displacement (Student)"
+  paper_value: "0.927 (n.s.)"
+  ours: {table: results/masani2014/experiment/tables/fig2_ttests.csv, select: {measure: com_disp_rms_mm}, column: p_student}
+  criterion: {above: 0.05}
+- id: masani_exp_ttest_com_vel
+  paper: Masani et al.
+  where: Fig. 2A
+  statement: "young vs elderly t-test on the RMS of COM velocity (Student)"
+  paper_value: "0.104 (n.s.)"
+  ours: {table: results/masani2014/experiment/tables/fig2_ttests.csv, select: {measure: com_vel_rms_mm_s}, column: p_student}
+  criterion: {above: 0.05}
+  reason: "the cohort is synthetic: its group difference (faster torque noise in the elderly) is our input, not measured"
+- id: masani_exp_ttest_cop_vel
+  paper: Masani et al.
+  where: Fig. 2A
+  statement: "young vs elderly t-test on the RMS of COP velocity (Student)"
+  paper_value: "< 0.0001"
+  ours: {table: results/masani2014/experiment/tables/fig2_ttests.csv, select: {measure: cop_vel_rms_mm_s}, column: p_student}
+  criterion: {below: 0.0001}
+  reason: "the cohort is synthetic: its group difference (faster torque noise in the elderly) is our input, not measured"
+- id: masani_exp_ttest_com_acc_f
+  paper: Masani et al.
+  where: Fig. 2A
+  statement: "young vs elderly t-test on the RMS of COMaccf (Student)"
+  paper_value: "< 0.0001"
+  ours: {table: results/masani2014/experiment/tables/fig2_ttests.csv, select: {measure: com_acc_f_rms_mm_s2}, column: p_student}
+  criterion: {below: 0.0001}
+  reason: "the cohort is synthetic: its group difference (faster torque noise in the elderly) is our input, not measured"
+- id: masani_exp_ttest_com_acc_l
+  paper: Masani et al.
+  where: Fig. 2A
+  statement: "young vs elderly t-test on the RMS of COMaccl (Student)"
+  paper_value: "0.002"
+  ours: {table: results/masani2014/experiment/tables/fig2_ttests.csv, select: {measure: com_acc_l_rms_mm_s2}, column: p_student}
+  criterion: {below: 0.05}
+  reason: "the cohort is synthetic: its group difference (faster torque noise in the elderly) is our input, not measured"
+- id: masani_exp_r_cop_disp_com_disp
+  paper: Masani et al.
+  where: Fig. 2B
+  statement: "pooled Pearson r of the RMS, COP disp - COM disp"
+  paper_value: 0.951
+  ours: {table: results/masani2014/experiment/tables/fig2_correlations.csv, select: {pair: COP disp - COM disp}, column: r}
+  criterion: {tolerance: 0.05}
+  reason: "our synthetic sensors (COP 0.05 mm, force 0.02 N, laser 10 um white noise) and cohort are not the paper's; differentiated laser signals are less noisy here than in its lab"
+- id: masani_exp_r_cop_vel_com_vel
+  paper: Masani et al.
+  where: Fig. 2B
+  statement: "pooled Pearson r of the RMS, COP vel - COM vel"
+  paper_value: 0.717
+  ours: {table: results/masani2014/experiment/tables/fig2_correlations.csv, select: {pair: COP vel - COM vel}, column: r}
+  criterion: {tolerance: 0.05}
+  reason: "our synthetic sensors (COP 0.05 mm, force 0.02 N, laser 10 um white noise) and cohort are not the paper's; differentiated laser signals are less noisy here than in its lab"
+- id: masani_exp_r_cop_vel_comaccf
+  paper: Masani et al.
+  where: Fig. 2B
+  statement: "pooled Pearson r of the RMS, COP vel - COMaccf"
+  paper_value: 0.9
+  ours: {table: results/masani2014/experiment/tables/fig2_correlations.csv, select: {pair: COP vel - COMaccf}, column: r}
+  criterion: {tolerance: 0.05}
+  reason: "our synthetic sensors (COP 0.05 mm, force 0.02 N, laser 10 um white noise) and cohort are not the paper's; differentiated laser signals are less noisy here than in its lab"
+- id: masani_exp_r_cop_vel_comaccl
+  paper: Masani et al.
+  where: Fig. 2B
+  statement: "pooled Pearson r of the RMS, COP vel - COMaccl"
+  paper_value: 0.838
+  ours: {table: results/masani2014/experiment/tables/fig2_correlations.csv, select: {pair: COP vel - COMaccl}, column: r}
+  criterion: {tolerance: 0.05}
+  reason: "our synthetic sensors (COP 0.05 mm, force 0.02 N, laser 10 um white noise) and cohort are not the paper's; differentiated laser signals are less noisy here than in its lab"
+- id: masani_exp_r_cop_vel_dcomaccf
+  paper: Masani et al.
+  where: Fig. 2B
+  statement: "pooled Pearson r of the RMS, COP vel - dCOMaccf"
+  paper_value: 0.951
+  ours: {table: results/masani2014/experiment/tables/fig2_correlations.csv, select: {pair: COP vel - dCOMaccf}, column: r}
+  criterion: {tolerance: 0.05}
+  reason: "our synthetic sensors (COP 0.05 mm, force 0.02 N, laser 10 um white noise) and cohort are not the paper's; differentiated laser signals are less noisy here than in its lab"
+- id: masani_exp_r_cop_vel_dcomaccl
+  paper: Masani et al.
+  where: Fig. 2B
+  statement: "pooled Pearson r of the RMS, COP vel - dCOMaccl"
+  paper_value: 0.606
+  ours: {table: results/masani2014/experiment/tables/fig2_correlations.csv, select: {pair: COP vel - dCOMaccl}, column: r}
+  criterion: {tolerance: 0.05}
+  reason: "our synthetic sensors (COP 0.05 mm, force 0.02 N, laser 10 um white noise) and cohort are not the paper's; differentiated laser signals are less noisy here than in its lab"
+- id: masani_exp_r_max_p
+  paper: Masani et al.
+  where: Fig. 2B
+  statement: "all six correlations significant (largest p)"
+  paper_value: "< 0.001"
+  ours: {table: results/masani2014/experiment/tables/fig2_correlations.csv, column: p, reduce: max}
+  criterion: {below: 0.001}
+- id: masani_exp_fig3a_r
+  paper: Masani et al.
+  where: Fig. 3A
+  statement: "r of the RMS of both sides, A: Eq. 1, COMaccf"
+  paper_value: "> 0.9"
+  ours: {table: results/masani2014/experiment/tables/fig3_regressions.csv, select: {pair: "A: Eq. 1, COMaccf"}, column: r}
+  criterion: {above: 0.9}
+  reason: "the laser noise of our synthetic lab spoils the third derivative less than the paper's did"
+- id: masani_exp_fig3b_r
+  paper: Masani et al.
+  where: Fig. 3B
+  statement: "r of the RMS of both sides, B: Eq. 1, COMaccl"
+  paper_value: "> 0.9"
+  ours: {table: results/masani2014/experiment/tables/fig3_regressions.csv, select: {pair: "B: Eq. 1, COMaccl"}, column: r}
+  criterion: {above: 0.9}
+  reason: "the laser noise of our synthetic lab spoils the third derivative less than the paper's did"
+- id: masani_exp_fig3c_r
+  paper: Masani et al.
+  where: Fig. 3C
+  statement: "r of the RMS of both sides, C: Eq. 2, dCOMaccf"
+  paper_value: "0.945"
+  ours: {table: results/masani2014/experiment/tables/fig3_regressions.csv, select: {pair: "C: Eq. 2, dCOMaccf"}, column: r}
+  criterion: {tolerance: 0.05}
+  reason: "the laser noise of our synthetic lab spoils the third derivative less than the paper's did"
+- id: masani_exp_fig3d_r
+  paper: Masani et al.
+  where: Fig. 3D
+  statement: "r of the RMS of both sides, D: Eq. 2, dCOMaccl"
+  paper_value: "0.501"
+  ours: {table: results/masani2014/experiment/tables/fig3_regressions.csv, select: {pair: "D: Eq. 2, dCOMaccl"}, column: r}
+  criterion: {tolerance: 0.1}
+  reason: "the laser noise of our synthetic lab spoils the third derivative less than the paper's did"
