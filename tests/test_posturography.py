@@ -65,6 +65,23 @@ def test_derivative_rms_of_noise_does_not_depend_on_the_sampling_rate():
     assert coarse == pytest.approx(fine, rel=0.02)
 
 
+def test_zero_phase_form_has_the_same_magnitude_and_no_delay():
+    fs, f = 1000.0, 1.5
+    t = np.arange(0, 20, 1 / fs)
+    x = np.sin(2 * np.pi * f * t)
+    d = Differentiator()
+    zp = d.zero_phase(x, fs)
+    exact = 2 * np.pi * f * np.cos(2 * np.pi * f * t)
+    inner = slice(2000, -2000)
+    np.testing.assert_allclose(
+        zp[inner], exact[inner] * d.magnitude(f, fs) / (2 * np.pi * f), atol=2e-3 * exact.max()
+    )
+    noise = make_rng(8, "zp").standard_normal(200_000)
+    assert rms(d.zero_phase(noise, fs)[5000:-5000]) == pytest.approx(
+        rms(d(noise, fs)[5000:-5000]), rel=0.01
+    )
+
+
 def test_bad_cutoff_is_refused():
     with pytest.raises(ValueError, match="Nyquist"):
         Differentiator(cutoff_hz=600.0)(np.zeros(10), 1000.0)

@@ -78,6 +78,10 @@ def test_eqs_1_and_2_hold_on_noise_free_data_with_exact_anthropometry():
         out = analyse_trial(trials[s["id"]][0], s, 1000.0, Differentiator(), 0.5, exact=exact)
         assert out["eq1_f_rms_mm"] == pytest.approx(out["cop_disp_rms_mm"], rel=0.01)
         assert out["eq2_f_rms_mm_s"] == pytest.approx(out["cop_vel_rms_mm_s"], rel=0.01)
+        # with the laser's COMaccl: Eq. 1 as well; Eq. 2 within the extra low-pass that
+        # D^3(COM) applies to the jerk band (the zero-phase form leaves no phase error)
+        assert out["eq1_l_rms_mm"] == pytest.approx(out["cop_disp_rms_mm"], rel=0.01)
+        assert out["eq2_l_rms_mm_s"] == pytest.approx(out["cop_vel_rms_mm_s"], rel=0.06)
 
 
 def test_the_regressions_are_the_papers_anthropometry():

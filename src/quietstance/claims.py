@@ -7,7 +7,8 @@ verdict ``reproduced``, ``differs``, ``not built`` (the study is not built yet) 
 ``not computed`` (this run's tables lack the value, e.g. on a reduced config).
 
 Selections (``select``): ``column: value`` (equality, numbers within 1e-9) or
-``column: {abs_min: x}`` / ``{abs_max: x}`` / ``{min: x}`` / ``{max: x}``.
+``column: {abs_min: x}`` / ``{abs_max: x}`` / ``{min: x}`` / ``{max: x}`` /
+``{in: [values]}``.
 
 Reductions (``reduce``):
 
@@ -50,6 +51,8 @@ def _select(table: pd.DataFrame, select: dict[str, Any] | None) -> pd.DataFrame:
                     mask &= values >= x - 1e-12
                 elif op == "max":
                     mask &= values <= x + 1e-12
+                elif op == "in":
+                    mask &= values.astype(str).isin([str(v) for v in x])
                 else:
                     raise ValueError(f"claims: unknown selection operator {op!r}")
         elif isinstance(cond, (int, float)) and not isinstance(cond, bool):

@@ -11,9 +11,13 @@ Its magnitude is |D(f)| = 2 fs |sin(pi f / fs)| / sqrt(1 + (f / f_c)^8): the exa
 derivative 2 pi f to within 0.2 % below 2 Hz (the sway band) at f_c = 10 Hz and 1 kHz,
 and falling as f^-3 above f_c, so that the RMS of a derivative does not depend on the
 sampling rate once fs >> f_c (even the derivative of white-ish noise stays finite).
-The filter is causal, so that the batched simulator can run exactly the same arithmetic
-on a stream; it delays the signal by about 1.6 / (2 pi f_c) (26 ms at 10 Hz), which
-changes no RMS value or correlation of RMS values.
+Two implementations share that magnitude response: the causal filter (``__call__``,
+:class:`DifferentiatorState`), which the batched simulator runs on a stream and which
+delays the signal by about 1.6 / (2 pi f_c) (26 ms at 10 Hz), and the zero-phase form
+(:meth:`Differentiator.zero_phase`, D(f) = j |D(f)|, applied by FFT), which the analysis
+of recordings uses. The delay changes no RMS of a single derivative, but sums of
+series differentiated a different number of times (the right-hand sides of Masani et
+al.'s Eqs. 1-2 with the laser's COMaccl) need the zero-phase form.
 """
 
 from __future__ import annotations
@@ -56,6 +60,26 @@ class Differentiator:
         f = np.asarray(f, dtype=float)
         lp = 1.0 / np.sqrt(1.0 + (f / self.cutoff_hz) ** (2 * self.order))
         return lp * 2.0 * np.abs(np.sin(np.pi * f / fs)) * fs
+
+    def zero_phase(self, x: ArrayLike, fs: float, pad: float = 2.0) -> NDArray[np.float64]:
+        """Differentiate ``x`` (..., n) at ``fs`` Hz without delay: the frequency response
+        j |D(f)|, |D| that of the causal form (the digital filter's magnitude times
+        2 fs sin(pi f / fs)), applied by FFT after padding ``pad`` seconds of mirrored
+        signal at each end (removed again). Returns units per second.
+        """
+        from scipy.signal import sosfreqz
+
+        x = np.asarray(x, dtype=float)
+        n_pad = min(int(round(pad * fs)), x.shape[-1] - 1)
+        padded = np.concatenate(
+            [x[..., 1 : n_pad + 1][..., ::-1], x, x[..., -n_pad - 1 : -1][..., ::-1]], axis=-1
+        )
+        n = padded.shape[-1]
+        freqs = np.fft.rfftfreq(n, d=1.0 / fs)
+        _, h = sosfreqz(self.sos(fs), worN=freqs, fs=fs)
+        response = 1j * np.abs(h) * 2.0 * fs * np.sin(np.pi * freqs / fs)
+        out = np.fft.irfft(np.fft.rfft(padded, axis=-1) * response, n=n, axis=-1)
+        return out[..., n_pad : n_pad + x.shape[-1]]
 
     def __call__(self, x: ArrayLike, fs: float, axis: int = -1) -> NDArray[np.float64]:
         """Differentiate ``x`` (any unit U) sampled at ``fs`` Hz: returns U/s.

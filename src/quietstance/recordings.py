@@ -4,17 +4,21 @@ Masani et al. 2014, Section 2.1.3, which runs alike on real and on synthetic dat
 Format (a folder):
 
 * ``subjects.csv`` -- one row per subject: ``id``, ``group``, ``sex``, ``age`` (years),
-  ``mass`` (kg), ``height`` (m), ``laser_height`` (m, of the laser displacement sensor);
+  ``mass`` (kg), ``height`` (m), ``laser_height`` (m, of the laser beam above the ankle
+  joint);
 * one file per trial, ``<id>_trial<k>.csv`` or ``.parquet``, with columns ``time`` (s),
   ``cop_ap`` (m, anteroposterior COP), ``f_ap`` (N, horizontal AP ground reaction force
   on the body) and ``laser_d`` (m, horizontal displacement of the body at the laser's
   height), at a uniform rate; all positive forward (anterior).
 
-Signs: with f_ap the force on the body, f_ap = m x_COM'' and the inverted pendulum
-(Appendix 1, I theta'' = m g h theta - TQ, TQ = m g x_COP) gives
-x_COP = x_COM - x_COM'' I / (m g h). The paper prints Eq. (1) with "+": its COMaccf is
-the force the body exerts on the plate, of the opposite sign. A force plate's raw
-horizontal channel is that plate force: negate it when building ``f_ap``.
+Signs: with f_ap the force on the body, f_ap = m x_COM'', and the paper's own Appendix 1
+(I theta'' = m g h theta - TQ, TQ = m g x_COP) gives x_COP = x_COM - x_COM'' I / (m g h),
+which is what we compute. The paper prints Eq. (1) (and A.2) with "+"; since its
+laser-based COMaccl carries the same "+", the sign cannot come from a force-plate
+convention: we take it for a sign slip and follow Eq. (A.1). A force plate's raw
+horizontal channel is the force on the plate: negate it when building ``f_ap``.
+Heights (``laser_height``, and h = 0.520 H) are measured from the ankle joint, the
+pendulum's pivot.
 
 Analysis per trial: m = 0.971 M, h = 0.520 H, I = 0.347 M H^2; COM = d h / h_laser;
 velocities by the shared differentiator D; COMaccf = f_AP / m; COMaccl = D(COM vel);
@@ -175,16 +179,17 @@ def analyse_trial(
 
     ``subject`` provides mass, height and laser_height; ``exact`` overrides the
     anthropometric regressions (for oracle tests). The first ``discard`` seconds of
-    every series are left out (the differentiator's start-up).
+    every series are left out, and as many at the end (the filter's edges).
     """
     body = exact or anthropometry(float(subject["mass"]), float(subject["height"]))
     d = differentiator
     cop = trial["cop_ap"].to_numpy()
     com = trial["laser_d"].to_numpy() * body.h / float(subject["laser_height"])
     acc_f = trial["f_ap"].to_numpy() / body.m
-    cop_vel, com_vel = d(cop, fs), d(com, fs)
-    acc_l = d(com_vel, fs)
-    dacc_f, dacc_l = d(acc_f, fs), d(acc_l, fs)
+    # the zero-phase form: the sums of Eqs. (1)-(2) mix series differentiated 0-3 times
+    cop_vel, com_vel = d.zero_phase(cop, fs), d.zero_phase(com, fs)
+    acc_l = d.zero_phase(com_vel, fs)
+    dacc_f, dacc_l = d.zero_phase(acc_f, fs), d.zero_phase(acc_l, fs)
     ratio = body.inertia / (body.m * G * body.h)
     series = {
         "cop_disp_rms_mm": cop,
@@ -202,8 +207,9 @@ def analyse_trial(
         "eq2_f_rms_mm_s": com_vel - dacc_f * ratio,
         "eq2_l_rms_mm_s": com_vel - dacc_l * ratio,
     }
-    start = int(round(discard * fs))
-    return {name: float(rms(v[start:])) * MEASURES[name] for name, v in series.items()}
+    cut = int(round(discard * fs))
+    keep = slice(cut, len(cop) - cut)
+    return {name: float(rms(v[keep])) * MEASURES[name] for name, v in series.items()}
 
 
 def analyse_recordings(

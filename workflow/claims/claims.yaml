@@ -361,7 +361,7 @@
   paper_value: 0.951
   ours: {table: results/masani2014/experiment/tables/fig2_correlations.csv, select: {pair: COP disp - COM disp}, column: r}
   criterion: {tolerance: 0.05}
-  reason: "our synthetic sensors (COP 0.05 mm, force 0.02 N, laser 10 um white noise) and cohort are not the paper's; differentiated laser signals are less noisy here than in its lab"
+  reason: "our COP and COM come from one simulated pendulum per subject with small sensor noise, so they agree more closely than in a lab"
 - id: masani_exp_r_cop_vel_com_vel
   paper: Masani et al.
   where: Fig. 2B
@@ -369,7 +369,7 @@
   paper_value: 0.717
   ours: {table: results/masani2014/experiment/tables/fig2_correlations.csv, select: {pair: COP vel - COM vel}, column: r}
   criterion: {tolerance: 0.05}
-  reason: "our synthetic sensors (COP 0.05 mm, force 0.02 N, laser 10 um white noise) and cohort are not the paper's; differentiated laser signals are less noisy here than in its lab"
+  reason: "in our cohort the group difference (faster torque noise in the elderly) raises COP velocity much more than COM velocity, which weakens their pooled correlation"
 - id: masani_exp_r_cop_vel_comaccf
   paper: Masani et al.
   where: Fig. 2B
@@ -377,7 +377,7 @@
   paper_value: 0.9
   ours: {table: results/masani2014/experiment/tables/fig2_correlations.csv, select: {pair: COP vel - COMaccf}, column: r}
   criterion: {tolerance: 0.05}
-  reason: "our synthetic sensors (COP 0.05 mm, force 0.02 N, laser 10 um white noise) and cohort are not the paper's; differentiated laser signals are less noisy here than in its lab"
+  reason: "COP velocity and the force-plate acceleration share the fast torque noise of our model more fully than in the paper's subjects"
 - id: masani_exp_r_cop_vel_comaccl
   paper: Masani et al.
   where: Fig. 2B
@@ -385,7 +385,7 @@
   paper_value: 0.838
   ours: {table: results/masani2014/experiment/tables/fig2_correlations.csv, select: {pair: COP vel - COMaccl}, column: r}
   criterion: {tolerance: 0.05}
-  reason: "our synthetic sensors (COP 0.05 mm, force 0.02 N, laser 10 um white noise) and cohort are not the paper's; differentiated laser signals are less noisy here than in its lab"
+  reason: "our laser noise (10 um) spoils the second derivative less than the paper's did"
 - id: masani_exp_r_cop_vel_dcomaccf
   paper: Masani et al.
   where: Fig. 2B
@@ -393,7 +393,7 @@
   paper_value: 0.951
   ours: {table: results/masani2014/experiment/tables/fig2_correlations.csv, select: {pair: COP vel - dCOMaccf}, column: r}
   criterion: {tolerance: 0.05}
-  reason: "our synthetic sensors (COP 0.05 mm, force 0.02 N, laser 10 um white noise) and cohort are not the paper's; differentiated laser signals are less noisy here than in its lab"
+  reason: "our synthetic cohort and sensors are not the paper's (within 0.03 of it)"
 - id: masani_exp_r_cop_vel_dcomaccl
   paper: Masani et al.
   where: Fig. 2B
@@ -401,7 +401,7 @@
   paper_value: 0.606
   ours: {table: results/masani2014/experiment/tables/fig2_correlations.csv, select: {pair: COP vel - dCOMaccl}, column: r}
   criterion: {tolerance: 0.05}
-  reason: "our synthetic sensors (COP 0.05 mm, force 0.02 N, laser 10 um white noise) and cohort are not the paper's; differentiated laser signals are less noisy here than in its lab"
+  reason: "our laser noise (10 um) spoils the third derivative less than the paper's did"
 - id: masani_exp_r_max_p
   paper: Masani et al.
   where: Fig. 2B
@@ -409,6 +409,14 @@
   paper_value: "< 0.001"
   ours: {table: results/masani2014/experiment/tables/fig2_correlations.csv, column: p, reduce: max}
   criterion: {below: 0.001}
+  reason: "the COP velocity - COM velocity correlation is weaker in our cohort (p = 0.003; see that claim)"
+- id: masani_exp_acc_beats_vel
+  paper: Masani et al.
+  where: Fig. 2B
+  statement: "COP velocity correlates more with COM acceleration (COMaccf) than with COM velocity"
+  paper_value: COP vel - COMaccf
+  ours: {table: results/masani2014/experiment/tables/fig2_correlations.csv, select: {pair: {in: [COP vel - COM vel, COP vel - COMaccf]}}, column: r, reduce: top_k, k: 1, label: pair}
+  criterion: {equals: COP vel - COMaccf}
 - id: masani_exp_fig3a_r
   paper: Masani et al.
   where: Fig. 3A
@@ -441,3 +449,32 @@
   ours: {table: results/masani2014/experiment/tables/fig3_regressions.csv, select: {pair: "D: Eq. 2, dCOMaccl"}, column: r}
   criterion: {tolerance: 0.1}
   reason: "the laser noise of our synthetic lab spoils the third derivative less than the paper's did"
+- id: masani_exp_fig3a_identity
+  paper: Masani et al.
+  where: Fig. 3A
+  statement: "A: Eq. 1, COMaccf: the regression line is the identity (slope 1 and intercept 0 within their 95 % CIs)"
+  paper_value: true
+  ours: {table: results/masani2014/experiment/tables/fig3_regressions.csv, select: {pair: "A: Eq. 1, COMaccf"}, column: identity_in_ci}
+  criterion: {equals: True}
+- id: masani_exp_fig3b_identity
+  paper: Masani et al.
+  where: Fig. 3B
+  statement: "B: Eq. 1, COMaccl: the regression line is the identity (slope 1 and intercept 0 within their 95 % CIs)"
+  paper_value: true
+  ours: {table: results/masani2014/experiment/tables/fig3_regressions.csv, select: {pair: "B: Eq. 1, COMaccl"}, column: identity_in_ci}
+  criterion: {equals: True}
+- id: masani_exp_fig3c_identity
+  paper: Masani et al.
+  where: Fig. 3C
+  statement: "C: Eq. 2, dCOMaccf: the regression line is the identity (slope 1 and intercept 0 within their 95 % CIs)"
+  paper_value: false
+  ours: {table: results/masani2014/experiment/tables/fig3_regressions.csv, select: {pair: "C: Eq. 2, dCOMaccf"}, column: identity_in_ci}
+  criterion: {equals: False}
+  reason: "without the paper's anthropometric and differentiation errors on the scale of its lab, our Eq. (2) with the force plate falls on the identity line"
+- id: masani_exp_fig3d_identity
+  paper: Masani et al.
+  where: Fig. 3D
+  statement: "D: Eq. 2, dCOMaccl: the regression line is the identity (slope 1 and intercept 0 within their 95 % CIs)"
+  paper_value: false
+  ours: {table: results/masani2014/experiment/tables/fig3_regressions.csv, select: {pair: "D: Eq. 2, dCOMaccl"}, column: identity_in_ci}
+  criterion: {equals: False}

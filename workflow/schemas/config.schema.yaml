@@ -355,9 +355,11 @@ properties:
             properties:
               laser_height_fraction:
                 description: >
-                  Height of the laser (at the third lumbar vertebra) as a fraction of body
-                  height; not from the paper. L3 lies about 0.59 H above the floor (just above
-                  the body COM at 0.55 H in standard segment tables).
+                  Height of the laser beam (at the third lumbar vertebra) above the ankle
+                  joint, as a fraction of body height; not from the paper. L3 lies about
+                  0.59 H above the ankle (0.63 H above the floor in standard segment
+                  tables, just above the body COM); heights are measured from the ankle,
+                  the pendulum's pivot, as h = 0.520 H is.
                 type: number
                 exclusiveMinimum: 0
                 exclusiveMaximum: 1

@@ -14,7 +14,10 @@ long = errors.melt(
     value_name="value",
 )
 long["value_pct"] = 100 * long["value"]
-summary = summarise(long, ["case", "method", "error"], "value_pct")
+# over all cells and iterations (so "n_iterations" counts estimates: cells x iterations)
+summary = summarise(long, ["case", "method", "error"], "value_pct").rename(
+    columns={"n_iterations": "n_estimates"}
+)
 cells = summarise(long, ["case", "method", "error", "sigma_eta", "sigma_e", "sigma_v"], "value_pct")
 write_table(summary, snakemake.output.summary)
 write_table(cells, snakemake.output.cells)

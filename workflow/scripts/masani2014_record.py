@@ -32,7 +32,9 @@ for key, (_, subject) in enumerate(cohort.iterrows()):
         noise_taus=p.noise_time_constants,
         sensor_sd=p.sensors,
         seed=p.seed,
-        differentiator=Differentiator(**p.differentiator),
+        # the raw signals do not depend on the differentiator (only the kernel's own
+        # covariances, unused here, do): the default keeps the rule free of that param
+        differentiator=Differentiator(),
     )
     write_trials(tmp, subject["id"], trials, fmt=protocol["format"])  # memory: one subject
     n_written += len(trials)
