@@ -584,6 +584,27 @@ def simulation_key(row) -> tuple[int, ...]:
     )
 
 
+def run_settings(loop: dict, run: dict) -> dict:
+    """The keyword arguments of :func:`run_plan` from the plain loop and run settings
+    (g, b, tau, derivative {form, filter_n}; seed, dt, duration, transient,
+    differentiator {cutoff_hz, order}) that the workflow passes to its rules."""
+    from .loop import derivative_coefficient
+
+    return {
+        "g": float(loop["g"]),
+        "b": float(loop["b"]),
+        "tau": float(loop["tau"]),
+        "derivative_n": derivative_coefficient(
+            loop["derivative"]["form"], loop["derivative"]["filter_n"]
+        ),
+        "seed": int(run["seed"]),
+        "dt": float(run["dt"]),
+        "duration": float(run["duration"]),
+        "transient": float(run["transient"]),
+        "differentiator": Differentiator(**run["differentiator"]),
+    }
+
+
 def find_simulations(plan: pd.DataFrame, configurations: Sequence[dict]) -> list[int]:
     """The sim_id of each configuration (pendulum, gains, 1/wn, noise_setting) in ``plan``.
 

@@ -3,9 +3,7 @@
 import pandas as pd
 
 from quietstance.io import setup_logging, write_table
-from quietstance.loop import derivative_coefficient
-from quietstance.posturography import Differentiator
-from quietstance.simulate import find_simulations, run_plan
+from quietstance.simulate import find_simulations, run_plan, run_settings
 
 log = setup_logging(snakemake.log[0])
 loop, run, ex = snakemake.params.loop, snakemake.params.run, snakemake.params.examples
@@ -13,15 +11,7 @@ plan = pd.read_csv(snakemake.input.plan)
 ids = find_simulations(plan, ex["configurations"])
 _, series = run_plan(
     plan.set_index("sim_id").loc[ids].reset_index(),
-    g=loop["g"],
-    b=loop["b"],
-    tau=loop["tau"],
-    derivative_n=derivative_coefficient(loop["derivative"]["form"], loop["derivative"]["filter_n"]),
-    seed=run["seed"],
-    dt=run["dt"],
-    duration=run["duration"],
-    transient=run["transient"],
-    differentiator=Differentiator(**run["differentiator"]),
+    **run_settings(loop, run),
     example_sim_ids=ids,
     example_window=float(ex["window"]),
     example_stride=int(ex["stride"]),

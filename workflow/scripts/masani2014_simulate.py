@@ -3,9 +3,7 @@
 import pandas as pd
 
 from quietstance.io import setup_logging, write_table
-from quietstance.loop import derivative_coefficient
-from quietstance.posturography import Differentiator
-from quietstance.simulate import run_plan
+from quietstance.simulate import run_plan, run_settings
 
 log = setup_logging(snakemake.log[0])
 chunk, chunks = int(snakemake.wildcards.chunk), int(snakemake.params.chunks)
@@ -22,18 +20,6 @@ log.info(
     run["transient"],
     run["dt"],
 )
-covariances, _ = run_plan(
-    part,
-    g=loop["g"],
-    b=loop["b"],
-    tau=loop["tau"],
-    derivative_n=derivative_coefficient(loop["derivative"]["form"], loop["derivative"]["filter_n"]),
-    seed=run["seed"],
-    dt=run["dt"],
-    duration=run["duration"],
-    transient=run["transient"],
-    differentiator=Differentiator(**run["differentiator"]),
-    label=f"chunk {chunk}",
-)
+covariances, _ = run_plan(part, **run_settings(loop, run), label=f"chunk {chunk}")
 write_table(covariances, snakemake.output.covariances)
 log.info("wrote %d covariance entries", len(covariances))
