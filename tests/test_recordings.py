@@ -188,3 +188,12 @@ def test_group_tests_and_regressions_match_independent_formulas():
     half = sps.t.ppf(0.975, len(table) - 2) * lin.stderr
     assert reg["slope_ci_low"] == pytest.approx(lin.slope - half, rel=1e-8)
     assert reg["r"] == pytest.approx(lin.rvalue, rel=1e-10)
+
+
+def test_parquet_and_csv_recordings_give_the_same_analysis(tmp_path):
+    cohort = _cohort(0.02)
+    trials = _record(cohort, {"cop_ap": 5e-5, "f_ap": 0.02, "laser_d": 1e-5})
+    write_recordings(tmp_path / "csv", cohort, trials, fmt="csv")
+    write_recordings(tmp_path / "pq", cohort, trials, fmt="parquet")
+    a, b = _analyse(tmp_path / "csv")[1], _analyse(tmp_path / "pq")[1]
+    pd.testing.assert_frame_equal(a, b, rtol=1e-12)
