@@ -8,10 +8,13 @@ receives results/, logs/ and benchmarks/.
 from __future__ import annotations
 
 import hashlib
+import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -391,3 +394,41 @@ def test_bad_config_stops_before_any_job_naming_the_key(tmp_path, cfg, key, word
     assert words in out, out
     assert not (workdir / "results").exists()
     assert not (workdir / "logs").exists()
+
+
+def test_the_html_report_builds(small_run, tmp_path):
+    report = tmp_path / "report.zip"
+    snakemake(small_run, "--report", str(report))
+    assert report.stat().st_size > 10_000
+
+
+def test_killed_mid_simulation_the_rerun_gives_the_same_tables(small_run, tmp_path):
+    workdir = make_workdir(tmp_path / "killed")
+    cmd = [
+        sys.executable,
+        "-m",
+        "snakemake",
+        "-s",
+        str(REPO / "Snakefile"),
+        "-d",
+        str(workdir),
+        "-j2",
+    ]
+    proc = subprocess.Popen(
+        cmd,
+        cwd=workdir,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
+    marker = workdir / "logs/masani2014/simulation/simulate_0.log"
+    deadline = time.monotonic() + 120
+    while not marker.exists() and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert proc.poll() is None, "the workflow finished before it could be killed"
+    os.killpg(proc.pid, signal.SIGKILL)  # the whole process group, jobs included
+    proc.wait()
+    assert not (workdir / MASANI / "tables" / "simulation_covariances.csv").exists()
+    snakemake(workdir, "--unlock")
+    snakemake(workdir, "-j2")
+    assert table_hashes(workdir) == table_hashes(small_run)
