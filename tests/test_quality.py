@@ -129,3 +129,27 @@ def test_environment_has_one_source_of_truth():
     # and every rule runs in it
     rules = "".join(p.read_text() for p in (REPO / "workflow/rules").glob("*.smk"))
     assert rules.count("conda:") == rules.count("\nrule ") + rules.startswith("rule ")
+
+
+def test_github_ci_runs_the_checks_and_uploads_the_artifacts():
+    ci = yaml.safe_load((REPO / ".github/workflows/ci.yml").read_text())
+    steps = ci["jobs"]["test-and-reproduce"]["steps"]
+    script = "\n".join(step.get("run", "") for step in steps)
+    for command in (
+        "snakefmt --check",
+        "snakemake --lint",
+        "pytest",
+        "--report",
+        "pip install -r envs/requirements.txt -e .",
+    ):
+        assert command in script, command
+    upload = next(s for s in steps if s.get("uses", "").startswith("actions/upload-artifact"))
+    assert "claims.md" in upload["with"]["path"] and "figures" in upload["with"]["path"]
+
+
+def test_slurm_profile_names_existing_rules():
+    profile = yaml.safe_load((REPO / "profiles/slurm/config.yaml").read_text())
+    assert profile["executor"] == "slurm"
+    rules = "".join(p.read_text() for p in (REPO / "workflow/rules").glob("*.smk"))
+    for rule in profile["set-resources"]:
+        assert f"rule {rule}:" in rules, rule
