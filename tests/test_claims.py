@@ -68,6 +68,7 @@ def claim(ours, paper, criterion):
             "reproduced",
         ),
         ({"reduce": "count"}, 4, {"tolerance": 0}, "4", "reproduced"),
+        ({"reduce": "count"}, 6, {"tolerance": 1}, "4", "differs"),
         (
             {"column": "err", "reduce": "top_k", "k": 2, "label": "method"},
             "CR, OLS",

@@ -262,10 +262,11 @@ def _plan():
     return simulation_plan(accepted, settings)
 
 
-def test_torque_derivative_decomposes_into_the_terms_of_eq_4prime():
-    plan = _plan()
-    _, ex = run_plan(
-        plan.iloc[:1],
+@pytest.fixture(scope="module")
+def example_run():
+    """One 10 s simulation of CONFIGS[0] with its full series (covariances, series)."""
+    return run_plan(
+        _plan().iloc[:1],
         g=9.81,
         b=5.0,
         tau=0.08,
@@ -278,27 +279,17 @@ def test_torque_derivative_decomposes_into_the_terms_of_eq_4prime():
         example_sim_ids=[0],
         example_window=10.0,
     )
+
+
+def test_torque_derivative_decomposes_into_the_terms_of_eq_4prime(example_run):
+    _, ex = example_run
     # with the sensory noise n1 alone, dTQ/dt = Kp + Ki + Kd + K + B terms exactly
     terms = sum(ex[f"{t}_term__n1"] for t in ("kp", "ki", "kd", "k", "b"))
     np.testing.assert_allclose(terms, ex["torque_deriv__n1"], rtol=1e-7, atol=1e-9)
 
 
-def test_kernel_derivatives_are_the_shared_differentiator():
-    plan = _plan()
-    _, ex = run_plan(
-        plan.iloc[:1],
-        g=9.81,
-        b=5.0,
-        tau=0.08,
-        derivative_n=np.inf,
-        seed=1,
-        dt=0.001,
-        duration=10.0,
-        transient=2.0,
-        differentiator=Differentiator(),
-        example_sim_ids=[0],
-        example_window=10.0,
-    )
+def test_kernel_derivatives_are_the_shared_differentiator(example_run):
+    _, ex = example_run
     d = Differentiator()
     settled = slice(1000, None)  # the offline filter starts at the window; the kernel's
     # started 2 s earlier: compare after its start-up has died away (1 s)
@@ -313,22 +304,8 @@ def test_kernel_derivatives_are_the_shared_differentiator():
             )
 
 
-def test_mixed_rms_equals_the_rms_of_the_mixed_series():
-    plan = _plan()
-    cov, ex = run_plan(
-        plan.iloc[:1],
-        g=9.81,
-        b=5.0,
-        tau=0.08,
-        derivative_n=np.inf,
-        seed=1,
-        dt=0.001,
-        duration=10.0,
-        transient=2.0,
-        differentiator=Differentiator(),
-        example_sim_ids=[0],
-        example_window=10.0,
-    )
+def test_mixed_rms_equals_the_rms_of_the_mixed_series(example_run):
+    cov, ex = example_run
     sd = [0.004, 3.0, 0.5]
     rms = mix_rms(cov, sd).iloc[0]
     series = sum(s * ex[f"cop_vel__{src}"] for s, src in zip(sd, SOURCES, strict=True))

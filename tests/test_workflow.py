@@ -29,8 +29,8 @@ SCALAR = Path("results/lee2021/scalar")
 pytestmark = pytest.mark.workflow
 
 
-def snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
-    cmd = [
+def snakemake_cmd(workdir: Path, *args: str) -> list[str]:
+    return [
         sys.executable,
         "-m",
         "snakemake",
@@ -40,6 +40,10 @@ def snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.Compl
         str(workdir),
         *args,
     ]
+
+
+def snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
+    cmd = snakemake_cmd(workdir, *args)
     proc = subprocess.run(cmd, capture_output=True, text=True, cwd=workdir)
     if check and proc.returncode != 0:
         raise AssertionError(f"{' '.join(cmd)} failed:\n{proc.stdout}\n{proc.stderr}")
@@ -404,16 +408,7 @@ def test_the_html_report_builds(small_run, tmp_path):
 
 def test_killed_mid_simulation_the_rerun_gives_the_same_tables(small_run, tmp_path):
     workdir = make_workdir(tmp_path / "killed")
-    cmd = [
-        sys.executable,
-        "-m",
-        "snakemake",
-        "-s",
-        str(REPO / "Snakefile"),
-        "-d",
-        str(workdir),
-        "-j2",
-    ]
+    cmd = snakemake_cmd(workdir, "-j2")
     proc = subprocess.Popen(
         cmd,
         cwd=workdir,

@@ -187,6 +187,15 @@ def _p_text(p: float) -> str:
     return "p < 0.0001" if p < 1e-4 else f"p = {p:.4f}"
 
 
+def _mixed(example: pd.DataFrame, quantity: str, sd: list[float]) -> np.ndarray:
+    """An example quantity's series for noise SDs ``sd``: sum_s sd_s * response to s."""
+    from .simulate import SOURCES
+
+    return sum(
+        s * example[f"{quantity}__{src}"].to_numpy() for s, src in zip(sd, SOURCES, strict=True)
+    )
+
+
 def masani2014_fig4(sims: pd.DataFrame, corr: pd.DataFrame) -> Figure:
     """Masani et al. Fig. 4: RMS scatter over all simulations with Pearson r and p.
 
@@ -250,7 +259,6 @@ def masani2014_fig5(
     ``<quantity>__n1`` ...; the first example is drawn), combined here with the noise
     SDs ``sd``.
     """
-    from .simulate import SOURCES
 
     if "example" in example.columns:
         example = example[example["example"] == example["example"].min()]
@@ -268,11 +276,7 @@ def masani2014_fig5(
     ax_a = fig.add_subplot(grid[0, :])
     t = example["time_s"].to_numpy()
     offset = 0.0
-    series = {}
-    for name, q in cols.items():
-        series[name] = sum(
-            s * example[f"{q}__{src}"].to_numpy() for s, src in zip(sd, SOURCES, strict=True)
-        )
+    series = {name: _mixed(example, q, sd) for name, q in cols.items()}
     span = max(np.ptp(v) for v in series.values())
     for name in ["dTQ", *terms]:
         v = series[name]
@@ -400,15 +404,12 @@ def masani2014_screening(table: pd.DataFrame, reading: str) -> Figure:
 def masani2014_sway(example: pd.DataFrame, sd: list[float]) -> Figure:
     """Example sway: COP and COM displacement, and COP and COM velocity, over time
     (the first example configuration)."""
-    from .simulate import SOURCES
 
     if "example" in example.columns:
         example = example[example["example"] == example["example"].min()]
 
     def mix(q: str) -> np.ndarray:
-        return sum(
-            s * example[f"{q}__{src}"].to_numpy() for s, src in zip(sd, SOURCES, strict=True)
-        )
+        return _mixed(example, q, sd)
 
     t = example["time_s"].to_numpy()
     fig, axes = plt.subplots(2, 1, figsize=(10, 5.5), sharex=True)
