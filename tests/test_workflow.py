@@ -299,6 +299,30 @@ def test_tables_identical_at_j1_and_j2(small_run, tmp_path):
                 "all",
             },
         ),
+        (
+            lambda c: c["masani2014"]["experiment"]["plot"].update(dpi=72),
+            {"masani2014_experiment_figure", "all"},
+        ),
+        (
+            lambda c: c["masani2014"]["experiment"]["analysis"].update(discard_s=1.0),
+            {
+                "masani2014_analyse",
+                "masani2014_experiment_stats",
+                "masani2014_experiment_figure",
+                "claims",
+                "all",
+            },
+        ),
+        (
+            lambda c: c["lee2021"]["dip"].update(seed=4),
+            {
+                "lee2021_dip_identify",
+                "lee2021_dip_summary",
+                "lee2021_dip_figure",
+                "claims",
+                "all",
+            },
+        ),
     ],
     ids=[
         "fig2-m-list",
@@ -309,6 +333,9 @@ def test_tables_identical_at_j1_and_j2(small_run, tmp_path):
         "masani-noise-sd",
         "dip-dpi",
         "masani-dpi",
+        "experiment-dpi",
+        "experiment-analysis",
+        "dip-seed",
     ],
 )
 def test_a_config_edit_reruns_only_what_it_feeds(small_run, tmp_path, edit, expected):
@@ -319,6 +346,59 @@ def test_a_config_edit_reruns_only_what_it_feeds(small_run, tmp_path, edit, expe
     make_workdir(workdir, cfg)
     proc = snakemake(workdir, "-n")
     assert planned_rules(proc) == expected
+
+
+def result_mtimes(workdir: Path) -> dict[str, int]:
+    """Modification time (ns) of every file under results/."""
+    return {
+        str(p.relative_to(workdir)): p.stat().st_mtime_ns
+        for p in (workdir / "results").rglob("*")
+        if p.is_file()
+    }
+
+
+@pytest.mark.parametrize(
+    ("edit", "expected_rules", "may_change"),
+    [
+        (
+            lambda c: c["lee2021"]["scalar"]["fig2"].update(m_values=[1, 2, 3]),
+            {
+                "lee2021_scalar_fig2_simulate",
+                "lee2021_scalar_fig2_summarise",
+                "lee2021_scalar_fig2_plot",
+                "claims",
+                "all",
+            },
+            re.compile(r"results/(lee2021/scalar/(tables/fig2_|figures/fig2\.)|claims\.)"),
+        ),
+        (
+            lambda c: c["masani2014"]["experiment"]["plot"].update(dpi=72),
+            {"masani2014_experiment_figure", "all"},
+            re.compile(r"results/masani2014/experiment/figures/[^/]+\.(png|pdf)$"),
+        ),
+    ],
+    ids=["lee-scalar-fig2-data", "experiment-plot-only"],
+)
+def test_an_edit_run_rewrites_only_its_own_outputs(
+    small_run, tmp_path, edit, expected_rules, may_change
+):
+    """Run (not only plan) after an edit: every output outside the edited rules'
+    keeps its modification time, and the edited rules' outputs are rewritten."""
+    workdir = tmp_path / "edited"
+    shutil.copytree(small_run, workdir, symlinks=True)
+    before = result_mtimes(workdir)
+    cfg = small_config()
+    edit(cfg)
+    make_workdir(workdir, cfg)
+    proc = snakemake(workdir, "-j2")
+    assert planned_rules(proc) == expected_rules
+    after = result_mtimes(workdir)
+    assert set(after) == set(before)
+    changed = {path for path in before if after[path] != before[path]}
+    untouched_outside = {path for path in before if not may_change.match(path)}
+    assert changed, "the edit rewrote nothing"
+    assert not changed & untouched_outside, sorted(changed & untouched_outside)
+    assert changed == set(before) - untouched_outside
 
 
 def _bad(path: str, value=None, delete: bool = False) -> dict:

@@ -9,8 +9,8 @@ jobs:
     runs-on: ubuntu-latest
     timeout-minutes: 60
     steps:
-      - uses: actions/checkout@v4
-      - uses: actions/setup-python@v5
+      - uses: actions/checkout@v5
+      - uses: actions/setup-python@v6
         with:
           python-version: "3.11"
       - name: Install (the README's pinned environment)
@@ -32,7 +32,7 @@ jobs:
           snakemake -s Snakefile -d ci-run -j2
           snakemake -s Snakefile -d ci-run --report "$PWD/ci-run/report.zip"
       - name: Upload figures, claims and report
-        uses: actions/upload-artifact@v4
+        uses: actions/upload-artifact@v6
         with:
           name: reproduction
           path: |
