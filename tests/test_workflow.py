@@ -507,3 +507,22 @@ def test_killed_mid_simulation_the_rerun_gives_the_same_tables(small_run, tmp_pa
     snakemake(workdir, "--unlock")
     snakemake(workdir, "-j2")
     assert table_hashes(workdir) == table_hashes(small_run)
+
+
+def test_every_rule_leaves_its_own_benchmark_file(small_run):
+    """bench/rule_resources.py (the README's per-rule table) sees every rule, each
+    benchmark file matched by exactly one rule's pattern."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "rule_resources", REPO / "bench/rule_resources.py"
+    )
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    patterns = module.rule_patterns(REPO)
+    rules = "".join(p.read_text() for p in (REPO / "workflow/rules").glob("*.smk"))
+    declared = set(re.findall(r"^rule (\w+):", rules, flags=re.MULTILINE)) - {"all"}
+    assert set(patterns) == declared
+    table = module.rule_table(small_run, patterns)
+    assert set(table["rule"]) == declared
+    assert (table["wall_s_total"] > 0).all() and (table["peak_rss_mb"] > 0).all()

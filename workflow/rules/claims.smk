@@ -12,6 +12,8 @@ rule claims:
         ),
     log:
         "logs/claims.log",
+    benchmark:
+        "benchmarks/claims.tsv"
     conda:
         QUIETSTANCE_ENV
     script:

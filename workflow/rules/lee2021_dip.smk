@@ -46,6 +46,8 @@ rule lee2021_dip_summary:
         cells=f"{LEE_DIP_DIR}/tables/cell_means.csv",
     log:
         "logs/lee2021/dip/summary.log",
+    benchmark:
+        "benchmarks/lee2021/dip/summary.tsv"
     conda:
         QUIETSTANCE_ENV
     params:
@@ -66,6 +68,8 @@ rule lee2021_dip_figure:
         pdf=f"{LEE_DIP_DIR}/figures/{{fig}}.pdf",
     log:
         "logs/lee2021/dip/{fig}.log",
+    benchmark:
+        "benchmarks/lee2021/dip/figure_{fig}.tsv"
     wildcard_constraints:
         fig="fig4|fig5",
     conda:

@@ -40,6 +40,8 @@ rule lee2021_scalar_fig1_summarise:
         summary=f"{LEE_SCALAR_DIR}/tables/fig1_error_summary.csv",
     log:
         "logs/lee2021/scalar/fig1_summarise.log",
+    benchmark:
+        "benchmarks/lee2021/scalar/fig1_summarise.tsv"
     conda:
         QUIETSTANCE_ENV
     params:
@@ -61,6 +63,8 @@ rule lee2021_scalar_fig1_plot:
         pdf=f"{LEE_SCALAR_DIR}/figures/fig1.pdf",
     log:
         "logs/lee2021/scalar/fig1_plot.log",
+    benchmark:
+        "benchmarks/lee2021/scalar/fig1_plot.tsv"
     conda:
         QUIETSTANCE_ENV
     params:
@@ -97,6 +101,8 @@ rule lee2021_scalar_fig2_summarise:
         summary=f"{LEE_SCALAR_DIR}/tables/fig2_abs_error_summary.csv",
     log:
         "logs/lee2021/scalar/fig2_summarise.log",
+    benchmark:
+        "benchmarks/lee2021/scalar/fig2_summarise.tsv"
     conda:
         QUIETSTANCE_ENV
     script:
@@ -115,6 +121,8 @@ rule lee2021_scalar_fig2_plot:
         pdf=f"{LEE_SCALAR_DIR}/figures/fig2.pdf",
     log:
         "logs/lee2021/scalar/fig2_plot.log",
+    benchmark:
+        "benchmarks/lee2021/scalar/fig2_plot.tsv"
     conda:
         QUIETSTANCE_ENV
     params:

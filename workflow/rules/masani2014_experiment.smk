@@ -27,6 +27,8 @@ rule masani2014_cohort:
         cohort=f"{MASANI_EXP_DIR}/tables/cohort.csv",
     log:
         "logs/masani2014/experiment/cohort.log",
+    benchmark:
+        "benchmarks/masani2014/experiment/cohort.tsv"
     conda:
         QUIETSTANCE_ENV
     params:
@@ -93,6 +95,8 @@ rule masani2014_experiment_stats:
         regressions=f"{MASANI_EXP_DIR}/tables/fig3_regressions.csv",
     log:
         "logs/masani2014/experiment/stats.log",
+    benchmark:
+        "benchmarks/masani2014/experiment/stats.tsv"
     conda:
         QUIETSTANCE_ENV
     params:
@@ -116,6 +120,8 @@ rule masani2014_experiment_figure:
         pdf=f"{MASANI_EXP_DIR}/figures/{{fig}}.pdf",
     log:
         "logs/masani2014/experiment/{fig}.log",
+    benchmark:
+        "benchmarks/masani2014/experiment/figure_{fig}.tsv"
     wildcard_constraints:
         fig="fig2|fig3",
     conda:

@@ -43,6 +43,8 @@ rule masani2014_plan:
         plan=f"{MASANI_SIM_DIR}/tables/simulation_plan.csv",
     log:
         "logs/masani2014/simulation/plan.log",
+    benchmark:
+        "benchmarks/masani2014/simulation/plan.tsv"
     conda:
         QUIETSTANCE_ENV
     params:
@@ -87,6 +89,8 @@ rule masani2014_gather:
         covariances=f"{MASANI_SIM_DIR}/tables/simulation_covariances.csv",
     log:
         "logs/masani2014/simulation/gather.log",
+    benchmark:
+        "benchmarks/masani2014/simulation/gather.tsv"
     conda:
         QUIETSTANCE_ENV
     script:
@@ -100,6 +104,8 @@ rule masani2014_example:
         series=f"{MASANI_SIM_DIR}/tables/example_series.csv",
     log:
         "logs/masani2014/simulation/example.log",
+    benchmark:
+        "benchmarks/masani2014/simulation/example.tsv"
     conda:
         QUIETSTANCE_ENV
     params:
@@ -118,6 +124,8 @@ rule masani2014_rms:
         simulations=f"{MASANI_SIM_DIR}/tables/simulations.csv",
     log:
         "logs/masani2014/simulation/rms.log",
+    benchmark:
+        "benchmarks/masani2014/simulation/rms.tsv"
     conda:
         QUIETSTANCE_ENV
     params:
@@ -138,6 +146,8 @@ rule masani2014_stats:
         correlations=f"{MASANI_SIM_DIR}/tables/fig5_correlations.csv",
     log:
         "logs/masani2014/simulation/stats.log",
+    benchmark:
+        "benchmarks/masani2014/simulation/stats.tsv"
     conda:
         QUIETSTANCE_ENV
     params:
@@ -178,6 +188,8 @@ rule masani2014_fig4:
         pdf=f"{MASANI_SIM_DIR}/figures/fig4.pdf",
     log:
         "logs/masani2014/simulation/fig4.log",
+    benchmark:
+        "benchmarks/masani2014/simulation/fig4.tsv"
     conda:
         QUIETSTANCE_ENV
     params:
@@ -204,6 +216,8 @@ rule masani2014_fig5:
         pdf=f"{MASANI_SIM_DIR}/figures/fig5.pdf",
     log:
         "logs/masani2014/simulation/fig5.log",
+    benchmark:
+        "benchmarks/masani2014/simulation/fig5.tsv"
     conda:
         QUIETSTANCE_ENV
     params:
@@ -225,6 +239,8 @@ rule masani2014_fig_screening:
         pdf=f"{MASANI_SIM_DIR}/figures/screening.pdf",
     log:
         "logs/masani2014/simulation/fig_screening.log",
+    benchmark:
+        "benchmarks/masani2014/simulation/fig_screening.tsv"
     conda:
         QUIETSTANCE_ENV
     params:
@@ -246,6 +262,8 @@ rule masani2014_fig_sway:
         pdf=f"{MASANI_SIM_DIR}/figures/sway.pdf",
     log:
         "logs/masani2014/simulation/fig_sway.log",
+    benchmark:
+        "benchmarks/masani2014/simulation/fig_sway.tsv"
     conda:
         QUIETSTANCE_ENV
     params:
@@ -267,6 +285,8 @@ rule masani2014_fig_sensitivity:
         pdf=f"{MASANI_SIM_DIR}/figures/sensitivity.pdf",
     log:
         "logs/masani2014/simulation/fig_sensitivity.log",
+    benchmark:
+        "benchmarks/masani2014/simulation/fig_sensitivity.tsv"
     conda:
         QUIETSTANCE_ENV
     params:

@@ -1,0 +1,99 @@
+"""Per-rule wall time and peak memory of the last run, from Snakemake's benchmark files.
+
+Every rule of the workflow has a ``benchmark:`` file (``benchmarks/...tsv``, columns
+``s`` = wall seconds and ``max_rss`` = peak resident memory in MB). This script finds
+each rule's benchmark pattern in ``workflow/rules/*.smk``, matches the files of the
+last run against it (one file per job; wildcards such as ``{chunk}`` match any value)
+and prints a Markdown table: jobs, total and largest wall time, and peak RSS per rule.
+
+    python bench/rule_resources.py [--workdir DIR]
+
+The README's table and the SLURM profile's per-rule ``runtime`` / ``mem_mb`` come from
+its output after a full ``snakemake -j2`` from an empty ``results/``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+from pathlib import Path
+
+import pandas as pd
+
+REPO = Path(__file__).resolve().parents[1]
+RULE = re.compile(r'^rule (\w+):.*?^    benchmark:\n        "([^"]+)"', re.MULTILINE | re.DOTALL)
+
+
+def rule_patterns(repo: Path = REPO) -> dict[str, str]:
+    """Map each rule name to its benchmark path pattern (as written in the rule)."""
+    patterns: dict[str, str] = {}
+    for smk in sorted((repo / "workflow/rules").glob("*.smk")):
+        text = smk.read_text()
+        for block in re.split(r"(?m)^(?=rule )", text):
+            match = RULE.match(block)
+            if match:
+                patterns[match.group(1)] = match.group(2)
+    return patterns
+
+
+def pattern_regex(pattern: str) -> re.Pattern[str]:
+    """A benchmark pattern with ``{wildcard}`` parts turned into ``[^/]+``."""
+    parts = re.split(r"\{[^}]+\}", pattern)
+    return re.compile("^" + "[^/]+".join(re.escape(p) for p in parts) + "$")
+
+
+def rule_table(workdir: Path, patterns: dict[str, str]) -> pd.DataFrame:
+    """One row per rule that has benchmark files under ``workdir``."""
+    files = [p.relative_to(workdir).as_posix() for p in (workdir / "benchmarks").rglob("*.tsv")]
+    owners = {f: [r for r, p in patterns.items() if pattern_regex(p).match(f)] for f in files}
+    ambiguous = {f: rules for f, rules in owners.items() if len(rules) > 1}
+    if ambiguous:
+        raise ValueError(f"benchmark files matched by several rules' patterns: {ambiguous}")
+    rows = []
+    for rule in patterns:
+        mine = sorted(f for f in files if owners[f] == [rule])
+        if not mine:
+            continue
+        bench = pd.concat([pd.read_csv(workdir / f, sep="\t") for f in mine])
+        rows.append(
+            {
+                "rule": rule,
+                "jobs": len(mine),
+                "wall_s_total": float(bench["s"].sum()),
+                "wall_s_max_job": float(bench["s"].max()),
+                "peak_rss_mb": float(bench["max_rss"].max()),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def markdown(table: pd.DataFrame) -> str:
+    """The table as Markdown, with a total row (job seconds summed, RSS maximum)."""
+    lines = [
+        "| rule | jobs | wall s (all jobs) | wall s (largest job) | peak RSS MB |",
+        "|---|---:|---:|---:|---:|",
+    ]
+    for row in table.itertuples():
+        lines.append(
+            f"| `{row.rule}` | {row.jobs} | {row.wall_s_total:.1f} | {row.wall_s_max_job:.1f} "
+            f"| {row.peak_rss_mb:.0f} |"
+        )
+    lines.append(
+        f"| **all rules** | {table['jobs'].sum()} | {table['wall_s_total'].sum():.1f} | "
+        f"{table['wall_s_max_job'].max():.1f} | {table['peak_rss_mb'].max():.0f} |"
+    )
+    return "\n".join(lines)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--workdir", type=Path, default=REPO, help="the run's directory")
+    args = parser.parse_args()
+    table = rule_table(args.workdir, rule_patterns())
+    if table.empty:
+        raise SystemExit(f"no benchmark files under {args.workdir / 'benchmarks'}: run first")
+    print(markdown(table))
+
+
+if __name__ == "__main__":
+    main()
