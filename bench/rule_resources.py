@@ -6,19 +6,24 @@ each rule's benchmark pattern in ``workflow/rules/*.smk``, matches the files of 
 last run against it (one file per job; wildcards such as ``{chunk}`` match any value)
 and prints a Markdown table: jobs, total and largest wall time, and peak RSS per rule.
 
-    python bench/rule_resources.py [--workdir DIR]
+    python bench/rule_resources.py [--workdir DIR] [--profile]
 
-The README's table and the SLURM profile's per-rule ``runtime`` / ``mem_mb`` come from
-its output after a full ``snakemake -j2`` from an empty ``results/``.
+The README's table comes from its output after a full ``snakemake -j2`` from an empty
+``results/``; with ``--profile`` it prints instead the ``set-resources`` block of
+``profiles/slurm/config.yaml``: per rule, ``mem_mb`` twice the peak RSS (rounded up to
+250 MB, at least 500), ``runtime`` ten times the largest job's wall time (in minutes,
+at least 5) and ``cpus_per_task`` 1 (every rule is single-threaded).
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import re
 from pathlib import Path
 
 import pandas as pd
+import yaml
 
 REPO = Path(__file__).resolve().parents[1]
 RULE = re.compile(r'^rule (\w+):.*?^    benchmark:\n        "([^"]+)"', re.MULTILINE | re.DOTALL)
@@ -85,14 +90,28 @@ def markdown(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def slurm_resources(table: pd.DataFrame) -> dict[str, dict[str, int]]:
+    """Per-rule SLURM requests with a margin over what the rule measured."""
+    resources = {}
+    for row in table.itertuples():
+        mem = max(500, int(math.ceil(2 * row.peak_rss_mb / 250) * 250))
+        runtime = max(5, int(math.ceil(10 * row.wall_s_max_job / 60)))
+        resources[row.rule] = {"mem_mb": mem, "runtime": runtime, "cpus_per_task": 1}
+    return resources
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--workdir", type=Path, default=REPO, help="the run's directory")
+    parser.add_argument("--profile", action="store_true", help="print SLURM set-resources")
     args = parser.parse_args()
     table = rule_table(args.workdir, rule_patterns())
     if table.empty:
         raise SystemExit(f"no benchmark files under {args.workdir / 'benchmarks'}: run first")
-    print(markdown(table))
+    if args.profile:
+        print(yaml.safe_dump({"set-resources": slurm_resources(table)}, sort_keys=False))
+    else:
+        print(markdown(table))
 
 
 if __name__ == "__main__":

@@ -1,19 +1,13 @@
-"""The workflow end to end on the small config, in temporary directories.
-
-Each test runs the real Snakefile with ``-s <repo>/Snakefile -d <tmp>``: the working
-directory holds ``config/config.yaml`` (a copy of tests/data/small_config.yaml) and
-receives results/, logs/ and benchmarks/.
-"""
+"""The workflow end to end on the small config, in temporary directories
+(helpers in snakemake_runs.py, the shared local run in conftest.py)."""
 
 from __future__ import annotations
 
-import hashlib
 import os
 import re
 import shutil
 import signal
 import subprocess
-import sys
 import time
 from pathlib import Path
 
@@ -21,71 +15,19 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
-
-REPO = Path(__file__).resolve().parents[1]
-SMALL = REPO / "tests" / "data" / "small_config.yaml"
-SCALAR = Path("results/lee2021/scalar")
+from snakemake_runs import (
+    MASANI,
+    REPO,
+    SCALAR,
+    make_workdir,
+    planned_rules,
+    small_config,
+    snakemake,
+    snakemake_cmd,
+    table_hashes,
+)
 
 pytestmark = pytest.mark.workflow
-
-
-def snakemake_cmd(workdir: Path, *args: str) -> list[str]:
-    return [
-        sys.executable,
-        "-m",
-        "snakemake",
-        "-s",
-        str(REPO / "Snakefile"),
-        "-d",
-        str(workdir),
-        *args,
-    ]
-
-
-def snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
-    cmd = snakemake_cmd(workdir, *args)
-    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=workdir)
-    if check and proc.returncode != 0:
-        raise AssertionError(f"{' '.join(cmd)} failed:\n{proc.stdout}\n{proc.stderr}")
-    return proc
-
-
-def make_workdir(path: Path, config: dict | None = None) -> Path:
-    (path / "config").mkdir(parents=True, exist_ok=True)
-    if config is None:
-        shutil.copy(SMALL, path / "config" / "config.yaml")
-    else:
-        (path / "config" / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
-    return path
-
-
-def small_config() -> dict:
-    return yaml.safe_load(SMALL.read_text())
-
-
-def planned_rules(proc: subprocess.CompletedProcess) -> set[str]:
-    text = proc.stdout + proc.stderr
-    return set(re.findall(r"^(?:local)?rule (\w+):", text, flags=re.MULTILINE))
-
-
-MASANI = Path("results/masani2014/simulation")
-
-
-def table_hashes(workdir: Path) -> dict[str, str]:
-    """SHA-256 of every table the workflow writes (chunk files aside)."""
-    paths = sorted((workdir / "results").rglob("*.csv"))
-    return {
-        str(p.relative_to(workdir)): hashlib.sha256(p.read_bytes()).hexdigest()
-        for p in paths
-        if "chunks" not in p.relative_to(workdir).parts
-    }
-
-
-@pytest.fixture(scope="module")
-def small_run(tmp_path_factory) -> Path:
-    workdir = make_workdir(tmp_path_factory.mktemp("j2"))
-    snakemake(workdir, "-j2")
-    return workdir
 
 
 def test_outputs_exist_and_are_sane(small_run):
@@ -134,7 +76,7 @@ def test_masani_outputs_exist_and_are_sane(small_run):
     assert len(fig4) == 3 and fig4["r"].between(-1, 1).all()
     sens = pd.read_csv(small_run / MASANI / "tables" / "sensitivity.csv")
     assert len(sens) == len(cfg["sensitivity"]["scales"]) ** 3
-    log = (small_run / "logs/masani2014/simulation/simulate_0.log").read_text()
+    log = (small_run / "logs/masani2014/simulation/simulate_1-of-2.log").read_text()
     assert re.search(r"\d+/\d+ systems", log), "no progress in the simulation log"
 
 
@@ -496,7 +438,7 @@ def test_killed_mid_simulation_the_rerun_gives_the_same_tables(small_run, tmp_pa
         stderr=subprocess.DEVNULL,
         start_new_session=True,
     )
-    marker = workdir / "logs/masani2014/simulation/simulate_0.log"
+    marker = workdir / "logs/masani2014/simulation/simulate_1-of-2.log"
     deadline = time.monotonic() + 120
     while not marker.exists() and proc.poll() is None and time.monotonic() < deadline:
         time.sleep(0.05)

@@ -1,29 +1,63 @@
-# SLURM profile: `snakemake --profile profiles/slurm` (needs the
-# snakemake-executor-plugin-slurm package). Resources per rule follow the benchmark
-# files of the default run (benchmarks/**/*.tsv) with a margin. The number of scatter
-# jobs of the Masani simulation is a config value:
-#   snakemake --profile profiles/slurm --config masani2014='{simulation: {run: {chunks: 20}}}'
-# Not yet exercised against a real SLURM (issue 7).
+# SLURM profile: run every rule as a SLURM job through snakemake-executor-plugin-slurm
+# (pinned in envs/requirements.txt). From the repository root:
+#
+#   snakemake --profile profiles/slurm                       # the default reproduction
+#   snakemake --profile profiles/slurm --set-scatter masani2014_grid=20
+#                                                            # the Masani grid in 20 jobs
+#
+# The workflow profile profiles/default (cores: 2, rerun-incomplete, ...) is applied on
+# top of this one; its keys do not conflict. Proven end to end against a one-node
+# SLURM 22.05 on a 2-core machine by tests/test_slurm.py (tests/slurm/cluster.sh).
 executor: slurm
 jobs: 50
 latency-wait: 30
 rerun-incomplete: true
 printshellcmds: true
+# Job status by squeue: it needs no accounting database (slurmdbd). On a cluster with
+# accounting, `--slurm-status-command sacct` also reports why a job failed. squeue only
+# sees finished jobs for MinJobAge seconds (300 by default), so the plugin falls back
+# to sacct when MinJobAge is below three status-check intervals.
+slurm-status-command: squeue
 default-resources:
+  # Without an account the plugin guesses one on every submission, with a warning;
+  # set yours with --default-resources slurm_account=<name>.
   slurm_account: "default"
   runtime: 10
   mem_mb: 1000
   cpus_per_task: 1
+# Per rule: mem_mb = 2 x the peak RSS (rounded up to 250 MB, at least 500) and runtime
+# (minutes) = 10 x the largest job's wall time (at least 5), measured by the default
+# `snakemake -j2` run on the 2-core reference machine; regenerate with
+# `python bench/rule_resources.py --profile` after a run. Every rule is single-threaded.
+# Scale masani2014_simulate's runtime with the work per job: the factorial noise design
+# (simulation.noise.design: factorial) is 9x the default, so give it more jobs
+# (--set-scatter) or --set-resources masani2014_simulate:runtime=<minutes>.
 set-resources:
-  lee2021_scalar_fig1_simulate:
-    mem_mb: 1500
-  lee2021_scalar_fig2_simulate:
-    mem_mb: 1500
-  lee2021_dip_identify:
-    mem_mb: 2000
-  masani2014_simulate:
-    runtime: 20
-    mem_mb: 1000
-  masani2014_record:
-    runtime: 15
-    mem_mb: 1500
+  claims: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  lee2021_dip_identify: {mem_mb: 1250, runtime: 5, cpus_per_task: 1}
+  lee2021_dip_summary: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  lee2021_dip_figure: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  lee2021_scalar_fig1_simulate: {mem_mb: 1000, runtime: 5, cpus_per_task: 1}
+  lee2021_scalar_fig1_summarise: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  lee2021_scalar_fig1_plot: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  lee2021_scalar_fig2_simulate: {mem_mb: 1000, runtime: 5, cpus_per_task: 1}
+  lee2021_scalar_fig2_summarise: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  lee2021_scalar_fig2_plot: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  masani2014_cohort: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  masani2014_record: {mem_mb: 1000, runtime: 5, cpus_per_task: 1}
+  masani2014_analyse: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  masani2014_experiment_stats: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  masani2014_experiment_figure: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  masani2014_screen: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  masani2014_plan: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  masani2014_simulate: {mem_mb: 750, runtime: 6, cpus_per_task: 1}
+  masani2014_gather: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  masani2014_example: {mem_mb: 750, runtime: 5, cpus_per_task: 1}
+  masani2014_rms: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  masani2014_stats: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  masani2014_sensitivity: {mem_mb: 750, runtime: 5, cpus_per_task: 1}
+  masani2014_fig4: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  masani2014_fig5: {mem_mb: 750, runtime: 5, cpus_per_task: 1}
+  masani2014_fig_screening: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  masani2014_fig_sway: {mem_mb: 750, runtime: 5, cpus_per_task: 1}
+  masani2014_fig_sensitivity: {mem_mb: 500, runtime: 5, cpus_per_task: 1}

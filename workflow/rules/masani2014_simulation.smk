@@ -2,7 +2,14 @@
 # screen -> plan -> simulate (scattered in chunks) -> gather -> RMS -> stats -> figures.
 
 MASANI_SIM_DIR = "results/masani2014/simulation"
-MASANI_CHUNKS = list(range(int(MASANI_SIM["run"]["chunks"])))
+
+
+# The grid's simulations are scattered over `run.chunks` jobs by default; on a cluster,
+# `--set-scatter masani2014_grid=N` overrides it from the command line (the tables do
+# not depend on N).
+scattergather:
+    masani2014_grid=int(MASANI_SIM["run"]["chunks"]),
+
 
 MASANI2014_SIMULATION_OUTPUTS = [
     f"{MASANI_SIM_DIR}/tables/screening_counts.csv",
@@ -59,20 +66,19 @@ rule masani2014_simulate:
     input:
         plan=rules.masani2014_plan.output.plan,
     output:
-        covariances=f"{MASANI_SIM_DIR}/tables/chunks/covariances_{{chunk}}.csv",
+        covariances=f"{MASANI_SIM_DIR}/tables/chunks/covariances_{{scatteritem}}.csv",
     log:
-        "logs/masani2014/simulation/simulate_{chunk}.log",
+        "logs/masani2014/simulation/simulate_{scatteritem}.log",
     benchmark:
-        "benchmarks/masani2014/simulation/simulate_{chunk}.tsv"
+        "benchmarks/masani2014/simulation/simulate_{scatteritem}.tsv"
     wildcard_constraints:
-        chunk=r"\d+",
+        scatteritem=r"\d+-of-\d+",
     conda:
         QUIETSTANCE_ENV
     threads: 1
     resources:
         mem_mb=1000,
     params:
-        chunks=len(MASANI_CHUNKS),
         loop=masani_loop_params(),
         run=masani_run_params(),
     script:
@@ -81,9 +87,8 @@ rule masani2014_simulate:
 
 rule masani2014_gather:
     input:
-        chunks=expand(
-            f"{MASANI_SIM_DIR}/tables/chunks/covariances_{{chunk}}.csv",
-            chunk=MASANI_CHUNKS,
+        chunks=gather.masani2014_grid(
+            f"{MASANI_SIM_DIR}/tables/chunks/covariances_{{scatteritem}}.csv"
         ),
     output:
         covariances=f"{MASANI_SIM_DIR}/tables/simulation_covariances.csv",

@@ -1,4 +1,4 @@
-"""Masani et al. Section 2.2.2: simulate one chunk of the plan (scatter)."""
+"""Masani et al. Section 2.2.2: simulate one chunk of the plan (scatter item "i-of-n")."""
 
 import pandas as pd
 
@@ -6,20 +6,22 @@ from quietstance.io import setup_logging, write_table
 from quietstance.simulate import run_plan, run_settings
 
 log = setup_logging(snakemake.log[0])
-chunk, chunks = int(snakemake.wildcards.chunk), int(snakemake.params.chunks)
+item, chunks = (int(x) for x in snakemake.wildcards.scatteritem.split("-of-"))
+chunk = item - 1  # simulations with sim_id % n == i - 1
 loop, run = snakemake.params.loop, snakemake.params.run
 plan = pd.read_csv(snakemake.input.plan)
 part = plan[plan["sim_id"] % chunks == chunk]
 log.info(
-    "chunk %d of %d: %d of %d simulations, %g s each (+ %g s transient) at dt = %g s",
-    chunk,
+    "chunk %d (sim_id %% %d == %d): %d of %d simulations, %g s (+ %g s transient), dt = %g s",
+    item,
     chunks,
+    chunk,
     len(part),
     len(plan),
     run["duration"],
     run["transient"],
     run["dt"],
 )
-covariances, _ = run_plan(part, **run_settings(loop, run), label=f"chunk {chunk}")
+covariances, _ = run_plan(part, **run_settings(loop, run), label=f"chunk {item} of {chunks}")
 write_table(covariances, snakemake.output.covariances)
 log.info("wrote %d covariance entries", len(covariances))

@@ -1,0 +1,83 @@
+"""Running the workflow on the small config in temporary directories (shared by the
+workflow and SLURM tests).
+
+Each run uses the real Snakefile with ``-s <repo>/Snakefile -d <tmp>``: the working
+directory holds ``config/config.yaml`` (a copy of tests/data/small_config.yaml) and
+receives results/, logs/ and benchmarks/.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import yaml
+
+REPO = Path(__file__).resolve().parents[1]
+SMALL = REPO / "tests" / "data" / "small_config.yaml"
+SCALAR = Path("results/lee2021/scalar")
+
+
+def snakemake_cmd(workdir: Path, *args: str) -> list[str]:
+    return [
+        sys.executable,
+        "-m",
+        "snakemake",
+        "-s",
+        str(REPO / "Snakefile"),
+        "-d",
+        str(workdir),
+        *args,
+    ]
+
+
+def snakemake(
+    workdir: Path,
+    *args: str,
+    check: bool = True,
+    env: dict[str, str] | None = None,
+    timeout: float | None = None,
+) -> subprocess.CompletedProcess:
+    """Run Snakemake on ``workdir``; with ``check``, fail showing its output."""
+    cmd = snakemake_cmd(workdir, *args)
+    proc = subprocess.run(
+        cmd, capture_output=True, text=True, cwd=workdir, env=env, timeout=timeout
+    )
+    if check and proc.returncode != 0:
+        raise AssertionError(f"{' '.join(cmd)} failed:\n{proc.stdout}\n{proc.stderr}")
+    return proc
+
+
+def make_workdir(path: Path, config: dict | None = None) -> Path:
+    (path / "config").mkdir(parents=True, exist_ok=True)
+    if config is None:
+        shutil.copy(SMALL, path / "config" / "config.yaml")
+    else:
+        (path / "config" / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+    return path
+
+
+def small_config() -> dict:
+    return yaml.safe_load(SMALL.read_text())
+
+
+def planned_rules(proc: subprocess.CompletedProcess) -> set[str]:
+    text = proc.stdout + proc.stderr
+    return set(re.findall(r"^(?:local)?rule (\w+):", text, flags=re.MULTILINE))
+
+
+MASANI = Path("results/masani2014/simulation")
+
+
+def table_hashes(workdir: Path) -> dict[str, str]:
+    """SHA-256 of every table the workflow writes (chunk files aside)."""
+    paths = sorted((workdir / "results").rglob("*.csv"))
+    return {
+        str(p.relative_to(workdir)): hashlib.sha256(p.read_bytes()).hexdigest()
+        for p in paths
+        if "chunks" not in p.relative_to(workdir).parts
+    }

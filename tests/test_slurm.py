@@ -1,0 +1,100 @@
+"""The SLURM profile end to end, against a real one-node SLURM on this machine.
+
+tests/slurm/cluster.sh brings up munged, slurmctld and slurmd (installing Debian's
+slurm-wlm and munge with apt where they are missing); the small config then runs through
+``--profile profiles/slurm``, every job is checked in SLURM's own records, and every
+table must equal that of the local run. The cluster is torn down afterwards unless it
+was already running before the test. Skips, saying why, where this cannot run (not
+root, or neither SLURM nor apt-get on the machine).
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+from snakemake_runs import REPO, make_workdir, snakemake, table_hashes
+
+pytestmark = [pytest.mark.slurm, pytest.mark.workflow]
+
+CLUSTER = REPO / "tests" / "slurm" / "cluster.sh"
+STATE = Path(os.environ.get("QS_SLURM_DIR", "/tmp/quietstance-slurm"))
+CLUSTER_ENV = {**os.environ, "QS_SLURM_DIR": str(STATE)}
+
+
+def cluster(command: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        ["bash", str(CLUSTER), command],
+        env=CLUSTER_ENV,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+
+
+def slurm_env() -> dict[str, str]:
+    return {**os.environ, "SLURM_CONF": str(STATE / "slurm.conf")}
+
+
+@pytest.fixture(scope="module")
+def slurm_cluster():
+    if os.geteuid() != 0:
+        pytest.skip("needs root: it installs slurm-wlm and munge and runs SLURM's daemons")
+    if shutil.which("slurmctld") is None and shutil.which("apt-get") is None:
+        pytest.skip("SLURM is not installed and there is no apt-get to install it")
+    was_running = all(line.split()[1:] for line in cluster("status").stdout.splitlines())
+    up = cluster("up")
+    assert up.returncode == 0, f"cluster.sh up failed:\n{up.stdout}\n{up.stderr}"
+    yield STATE
+    if not was_running:
+        down = cluster("down")
+        assert down.returncode == 0, down.stderr
+        assert all(not line.split()[1:] for line in cluster("status").stdout.splitlines())
+
+
+def test_the_slurm_profile_runs_the_small_config_through_slurm(slurm_cluster, small_run, tmp_path):
+    workdir = make_workdir(tmp_path / "slurm")
+    # a scatter count other than the local run's 2: the tables must not depend on it
+    proc = snakemake(
+        workdir,
+        "--profile",
+        str(REPO / "profiles/slurm"),
+        "--set-scatter",
+        "masani2014_grid=3",
+        "--slurm-init-seconds-before-status-checks",
+        "2",
+        env=slurm_env(),
+        timeout=480,
+    )
+    out = proc.stdout + proc.stderr
+    run = re.search(r"SLURM run ID: (\S+)", out)
+    assert run, f"no SLURM run ID: the jobs did not go through SLURM\n{out}"
+    run_id = run.group(1)
+    submitted = re.findall(r"has been submitted with SLURM jobid (\d+)", out)
+    # every job but the local `all` went to SLURM; SLURM itself lists each one, completed
+    records = subprocess.run(
+        ["squeue", "--states=all", "--noheader", "--name", run_id, "--format=%i|%T|%k"],
+        env=slurm_env(),
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.split()
+    jobs = {job_id: (state, comment) for job_id, state, comment in (r.split("|") for r in records)}
+    assert len(submitted) >= 30
+    assert set(jobs) == set(submitted)
+    assert {state for state, _ in jobs.values()} == {"COMPLETED"}
+    ran = {
+        re.sub(r"_wildcards_.*", "", comment.removeprefix("rule_")) for _, comment in jobs.values()
+    }
+    rules = "".join(p.read_text() for p in (REPO / "workflow/rules").glob("*.smk"))
+    assert ran == set(re.findall(r"^rule (\w+):", rules, flags=re.MULTILINE))
+    assert sum(comment.startswith("rule_masani2014_simulate") for _, comment in jobs.values()) == 3
+    # and slurmctld allocated and completed them
+    ctld = (slurm_cluster / "log" / "slurmctld.log").read_text()
+    for job_id in submitted:
+        assert f"Allocate JobId={job_id} " in ctld and f"JobId={job_id} done" in ctld
+    assert table_hashes(workdir) == table_hashes(small_run)
