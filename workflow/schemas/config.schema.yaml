@@ -580,7 +580,7 @@ properties:
               dt: {description: "Time step (s); not from the paper. Must divide tau; RMS values agree at 1 ms and 0.5 ms.", $ref: "#/$defs/positive_number", default: 0.001}
               duration: {description: "Analysed length of each simulation (s): 150 s, Section 2.2.2.", $ref: "#/$defs/positive_number", default: 150.0}
               transient: {description: "Initial transient simulated and discarded (s); not from the paper. Noises start stationary; 20 s lets the loop settle.", type: number, minimum: 0, default: 20.0}
-              chunks: {description: "Number of scatter jobs the simulations are split into (a workflow knob, not from the paper); results do not depend on it.", type: integer, minimum: 1, maximum: 1000, default: 2}
+              chunks: {description: "Number of scatter jobs the simulations are split into (a workflow knob, not from the paper; the default of the masani2014_grid scatter, which --set-scatter masani2014_grid=N overrides from the command line); results do not depend on it.", type: integer, minimum: 1, maximum: 1000, default: 2}
           examples:
             description: >
               The configurations whose full time series are kept (not from the paper, which
