@@ -3,16 +3,18 @@
 Every rule of the workflow has a ``benchmark:`` file (``benchmarks/...tsv``, columns
 ``s`` = wall seconds and ``max_rss`` = peak resident memory in MB). This script finds
 each rule's benchmark pattern in ``workflow/rules/*.smk``, matches the files of the
-last run against it (one file per job; wildcards such as ``{chunk}`` match any value)
+last run against it (one file per job; wildcards such as ``{scatteritem}`` match any
+value; run from empty ``results/`` and ``benchmarks/``, or old files are counted too)
 and prints a Markdown table: jobs, total and largest wall time, and peak RSS per rule.
 
     python bench/rule_resources.py [--workdir DIR] [--profile]
 
-The README's table comes from its output after a full ``snakemake -j2`` from an empty
-``results/``; with ``--profile`` it prints instead the ``set-resources`` block of
-``profiles/slurm/config.yaml``: per rule, ``mem_mb`` twice the peak RSS (rounded up to
-250 MB, at least 500), ``runtime`` ten times the largest job's wall time (in minutes,
-at least 5) and ``cpus_per_task`` 1 (every rule is single-threaded).
+The README's table comes from its output after a full ``snakemake -j2`` from empty
+``results/`` and ``benchmarks/``; with ``--profile`` it prints instead the
+``set-resources`` block of ``profiles/slurm/config.yaml``: per rule, ``mem_mb`` twice
+the peak RSS (rounded up to 250 MB, at least 500), ``runtime`` ten times the largest
+job's wall time (in minutes, at least 5) and ``cpus_per_task`` 1 (every rule is
+single-threaded).
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from __future__ import annotations
 import argparse
 import math
 import re
+import sys
 from pathlib import Path
 
 import pandas as pd
@@ -54,6 +57,9 @@ def rule_table(workdir: Path, patterns: dict[str, str]) -> pd.DataFrame:
     ambiguous = {f: rules for f, rules in owners.items() if len(rules) > 1}
     if ambiguous:
         raise ValueError(f"benchmark files matched by several rules' patterns: {ambiguous}")
+    unowned = sorted(f for f, rules in owners.items() if not rules)
+    if unowned:
+        print(f"warning: benchmark files no rule writes (left over?): {unowned}", file=sys.stderr)
     rows = []
     for rule in patterns:
         mine = sorted(f for f in files if owners[f] == [rule])

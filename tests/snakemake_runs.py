@@ -23,6 +23,7 @@ SCALAR = Path("results/lee2021/scalar")
 
 
 def snakemake_cmd(workdir: Path, *args: str) -> list[str]:
+    """The command line that runs the repository's Snakefile on ``workdir``."""
     return [
         sys.executable,
         "-m",
@@ -41,7 +42,7 @@ def snakemake(
     check: bool = True,
     env: dict[str, str] | None = None,
     timeout: float | None = None,
-) -> subprocess.CompletedProcess:
+) -> subprocess.CompletedProcess[str]:
     """Run Snakemake on ``workdir``; with ``check``, fail showing its output."""
     cmd = snakemake_cmd(workdir, *args)
     proc = subprocess.run(
@@ -53,6 +54,7 @@ def snakemake(
 
 
 def make_workdir(path: Path, config: dict | None = None) -> Path:
+    """Make ``path`` a working directory: config/config.yaml from ``config`` or the small config."""
     (path / "config").mkdir(parents=True, exist_ok=True)
     if config is None:
         shutil.copy(SMALL, path / "config" / "config.yaml")
@@ -62,10 +64,12 @@ def make_workdir(path: Path, config: dict | None = None) -> Path:
 
 
 def small_config() -> dict:
+    """tests/data/small_config.yaml, parsed (a fresh copy each call)."""
     return yaml.safe_load(SMALL.read_text())
 
 
-def planned_rules(proc: subprocess.CompletedProcess) -> set[str]:
+def planned_rules(proc: subprocess.CompletedProcess[str]) -> set[str]:
+    """The rules a Snakemake run or dry run lists as jobs."""
     text = proc.stdout + proc.stderr
     return set(re.findall(r"^(?:local)?rule (\w+):", text, flags=re.MULTILINE))
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -156,8 +157,12 @@ def actionlint(path: Path) -> subprocess.CompletedProcess:
     """
     binary = Path(sys.executable).parent / "actionlint"
     assert binary.exists(), f"{binary} missing: pip install -r envs/requirements.txt"
+    # shellcheck and pyflakes off: they are found on PATH or not, machine by machine
     return subprocess.run(
-        [str(binary), "-no-color", str(path)], cwd=REPO, capture_output=True, text=True
+        [str(binary), "-no-color", "-shellcheck=", "-pyflakes=", str(path)],
+        cwd=REPO,
+        capture_output=True,
+        text=True,
     )
 
 
@@ -179,11 +184,24 @@ def test_actionlint_catches_a_broken_workflow(tmp_path):
     proc = actionlint(path)
     assert proc.returncode == 1, proc.stdout + proc.stderr
     assert "run-on" in proc.stdout
+    assert 'property "nonexistent" is not defined' in proc.stdout
 
 
 def test_slurm_profile_names_existing_rules():
     profile = yaml.safe_load((REPO / "profiles/slurm/config.yaml").read_text())
     assert profile["executor"] == "slurm"
     rules = "".join(p.read_text() for p in (REPO / "workflow/rules").glob("*.smk"))
-    for rule in profile["set-resources"]:
-        assert f"rule {rule}:" in rules, rule
+    declared = set(re.findall(r"^rule (\w+):", rules, flags=re.MULTILINE))
+    # every rule has its own SLURM resources, and only existing rules are named
+    assert set(profile["set-resources"]) == declared
+    for resources in profile["set-resources"].values():
+        assert set(resources) == {"mem_mb", "runtime", "cpus_per_task"}
+
+
+@pytest.mark.parametrize("script", ["tests/slurm/cluster.sh", ".ci/run"])
+def test_shell_scripts_are_shfmt_clean_and_parse(script):
+    shfmt = Path(sys.executable).parent / "shfmt"
+    proc = subprocess.run([str(shfmt), "-i", "4", "-d", script], cwd=REPO, capture_output=True)
+    assert proc.returncode == 0, proc.stdout.decode() + proc.stderr.decode()
+    proc = subprocess.run(["bash", "-n", script], cwd=REPO, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr

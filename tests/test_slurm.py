@@ -14,6 +14,7 @@ import os
 import re
 import shutil
 import subprocess
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -26,7 +27,8 @@ STATE = Path(os.environ.get("QS_SLURM_DIR", "/tmp/quietstance-slurm"))
 CLUSTER_ENV = {**os.environ, "QS_SLURM_DIR": str(STATE)}
 
 
-def cluster(command: str) -> subprocess.CompletedProcess:
+def cluster(command: str) -> subprocess.CompletedProcess[str]:
+    """Run ``tests/slurm/cluster.sh <command>`` on this test's state folder."""
     return subprocess.run(
         ["bash", str(CLUSTER), command],
         env=CLUSTER_ENV,
@@ -37,23 +39,38 @@ def cluster(command: str) -> subprocess.CompletedProcess:
 
 
 def slurm_env() -> dict[str, str]:
+    """The environment of a SLURM client of the test cluster."""
     return {**os.environ, "SLURM_CONF": str(STATE / "slurm.conf")}
 
 
+def daemons_running() -> dict[str, bool]:
+    """Which of the cluster's daemons, started by cluster.sh, are alive."""
+    status = cluster("status")
+    assert status.returncode == 0, status.stderr
+    rows = [line.split() for line in status.stdout.splitlines()]
+    assert [row[0] for row in rows] == ["munged", "slurmctld", "slurmd"], status.stdout
+    return {row[0]: len(row) > 1 for row in rows}
+
+
 @pytest.fixture(scope="module")
-def slurm_cluster():
+def slurm_cluster() -> Iterator[Path]:
+    """The one-node cluster, up for the module; torn down after unless it was up before."""
     if os.geteuid() != 0:
         pytest.skip("needs root: it installs slurm-wlm and munge and runs SLURM's daemons")
-    if shutil.which("slurmctld") is None and shutil.which("apt-get") is None:
+    sbin_path = f"{os.environ.get('PATH', '')}:/usr/sbin:/sbin"
+    if shutil.which("slurmctld", path=sbin_path) is None and shutil.which("apt-get") is None:
         pytest.skip("SLURM is not installed and there is no apt-get to install it")
-    was_running = all(line.split()[1:] for line in cluster("status").stdout.splitlines())
-    up = cluster("up")
-    assert up.returncode == 0, f"cluster.sh up failed:\n{up.stdout}\n{up.stderr}"
-    yield STATE
-    if not was_running:
-        down = cluster("down")
-        assert down.returncode == 0, down.stderr
-        assert all(not line.split()[1:] for line in cluster("status").stdout.splitlines())
+    was_running = all(daemons_running().values())
+    try:
+        up = cluster("up")
+        assert up.returncode == 0, f"cluster.sh up failed:\n{up.stdout}\n{up.stderr}"
+        assert all(daemons_running().values())
+        yield STATE
+    finally:
+        if not was_running:
+            down = cluster("down")
+            assert down.returncode == 0, down.stderr
+            assert not any(daemons_running().values())
 
 
 def test_the_slurm_profile_runs_the_small_config_through_slurm(slurm_cluster, small_run, tmp_path):
@@ -96,5 +113,7 @@ def test_the_slurm_profile_runs_the_small_config_through_slurm(slurm_cluster, sm
     # and slurmctld allocated and completed them
     ctld = (slurm_cluster / "log" / "slurmctld.log").read_text()
     for job_id in submitted:
-        assert f"Allocate JobId={job_id} " in ctld and f"JobId={job_id} done" in ctld
+        # started by the main scheduler ("Allocate") or by backfill ("Started")
+        assert re.search(rf"(Allocate|Started) JobId={job_id} ", ctld), job_id
+        assert f"JobId={job_id} done" in ctld, job_id
     assert table_hashes(workdir) == table_hashes(small_run)

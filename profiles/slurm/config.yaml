@@ -13,14 +13,17 @@ jobs: 50
 latency-wait: 30
 rerun-incomplete: true
 printshellcmds: true
-# Job status by squeue: it needs no accounting database (slurmdbd). On a cluster with
-# accounting, `--slurm-status-command sacct` also reports why a job failed. squeue only
-# sees finished jobs for MinJobAge seconds (300 by default), so the plugin falls back
-# to sacct when MinJobAge is below three status-check intervals.
+# Job status by squeue: it needs no accounting database (slurmdbd). squeue sees a
+# finished job only for MinJobAge seconds (300 by default); if MinJobAge is below three
+# times --slurm-init-seconds-before-status-checks (40 s by default) and sacct exists, the
+# plugin switches to sacct. On a cluster with accounting, `--slurm-status-command sacct`
+# also reports why a job failed.
 slurm-status-command: squeue
 default-resources:
-  # Without an account the plugin guesses one on every submission, with a warning;
-  # set yours with --default-resources slurm_account=<name>.
+  # Set your SLURM account here. Without one, the plugin guesses an account (once per
+  # run, with a warning); on a cluster with accounting it checks the one given, and
+  # "default" fails there with a clear error. --default-resources on the command line
+  # replaces this whole block: give all four keys there.
   slurm_account: "default"
   runtime: 10
   mem_mb: 1000
@@ -28,10 +31,12 @@ default-resources:
 # Per rule: mem_mb = 2 x the peak RSS (rounded up to 250 MB, at least 500) and runtime
 # (minutes) = 10 x the largest job's wall time (at least 5), measured by the default
 # `snakemake -j2` run on the 2-core reference machine; regenerate with
-# `python bench/rule_resources.py --profile` after a run. Every rule is single-threaded.
-# Scale masani2014_simulate's runtime with the work per job: the factorial noise design
-# (simulation.noise.design: factorial) is 9x the default, so give it more jobs
-# (--set-scatter) or --set-resources masani2014_simulate:runtime=<minutes>.
+# `python bench/rule_resources.py --profile` after a run from empty results/ and
+# benchmarks/. Every rule is single-threaded. These are the only memory requests in the
+# workflow (the rules declare none). Scale masani2014_simulate's runtime with the work
+# per job: the factorial noise design (simulation.noise.design: factorial) is 9x the
+# default, so give it more jobs (--set-scatter) or
+# --set-resources masani2014_simulate:runtime=<minutes>.
 set-resources:
   claims: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   lee2021_dip_identify: {mem_mb: 1250, runtime: 5, cpus_per_task: 1}

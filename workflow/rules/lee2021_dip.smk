@@ -30,8 +30,6 @@ rule lee2021_dip_identify:
     conda:
         QUIETSTANCE_ENV
     threads: 1
-    resources:
-        mem_mb=2000,
     params:
         dip=lambda wildcards: lee_dip_params(wildcards.case),
     script:

@@ -24,7 +24,6 @@ rule lee2021_scalar_fig1_simulate:
         QUIETSTANCE_ENV
     threads: 1
     resources:
-        mem_mb=1500,
         chunk_iterations=int(LEE_SCALAR["chunk_iterations"]),
     params:
         common=lee_scalar_common(),
@@ -85,7 +84,6 @@ rule lee2021_scalar_fig2_simulate:
         QUIETSTANCE_ENV
     threads: 1
     resources:
-        mem_mb=1500,
         chunk_iterations=int(LEE_SCALAR["chunk_iterations"]),
     params:
         common=lee_scalar_common(),

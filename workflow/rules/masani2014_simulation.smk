@@ -76,8 +76,6 @@ rule masani2014_simulate:
     conda:
         QUIETSTANCE_ENV
     threads: 1
-    resources:
-        mem_mb=1000,
     params:
         loop=masani_loop_params(),
         run=masani_run_params(),
