@@ -77,6 +77,12 @@ def planned_rules(proc: subprocess.CompletedProcess[str]) -> set[str]:
 MASANI = Path("results/masani2014/simulation")
 
 
+def declared_rules() -> set[str]:
+    """The rules of workflow/rules/*.smk (every rule but `all`, which is in the Snakefile)."""
+    text = "".join(p.read_text() for p in (REPO / "workflow/rules").glob("*.smk"))
+    return set(re.findall(r"^rule (\w+):", text, flags=re.MULTILINE))
+
+
 def table_hashes(workdir: Path) -> dict[str, str]:
     """SHA-256 of every table the workflow writes (chunk files aside)."""
     paths = sorted((workdir / "results").rglob("*.csv"))

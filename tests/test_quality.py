@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import re
 import subprocess
 import sys
 from pathlib import Path
@@ -10,6 +9,7 @@ from pathlib import Path
 import jsonschema
 import pytest
 import yaml
+from snakemake_runs import declared_rules
 
 REPO = Path(__file__).resolve().parents[1]
 SCHEMA = yaml.safe_load((REPO / "workflow/schemas/config.schema.yaml").read_text())
@@ -190,8 +190,7 @@ def test_actionlint_catches_a_broken_workflow(tmp_path):
 def test_slurm_profile_names_existing_rules():
     profile = yaml.safe_load((REPO / "profiles/slurm/config.yaml").read_text())
     assert profile["executor"] == "slurm"
-    rules = "".join(p.read_text() for p in (REPO / "workflow/rules").glob("*.smk"))
-    declared = set(re.findall(r"^rule (\w+):", rules, flags=re.MULTILINE))
+    declared = declared_rules()
     # every rule has its own SLURM resources, and only existing rules are named
     assert set(profile["set-resources"]) == declared
     for resources in profile["set-resources"].values():

@@ -18,7 +18,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
-from snakemake_runs import REPO, make_workdir, snakemake, table_hashes
+from snakemake_runs import REPO, declared_rules, make_workdir, snakemake, table_hashes
 
 pytestmark = [pytest.mark.slurm, pytest.mark.workflow]
 
@@ -107,8 +107,7 @@ def test_the_slurm_profile_runs_the_small_config_through_slurm(slurm_cluster, sm
     ran = {
         re.sub(r"_wildcards_.*", "", comment.removeprefix("rule_")) for _, comment in jobs.values()
     }
-    rules = "".join(p.read_text() for p in (REPO / "workflow/rules").glob("*.smk"))
-    assert ran == set(re.findall(r"^rule (\w+):", rules, flags=re.MULTILINE))
+    assert ran == declared_rules()
     assert sum(comment.startswith("rule_masani2014_simulate") for _, comment in jobs.values()) == 3
     # and slurmctld allocated and completed them
     ctld = (slurm_cluster / "log" / "slurmctld.log").read_text()

@@ -19,6 +19,7 @@ from snakemake_runs import (
     MASANI,
     REPO,
     SCALAR,
+    declared_rules,
     make_workdir,
     planned_rules,
     small_config,
@@ -462,8 +463,7 @@ def test_every_rule_leaves_its_own_benchmark_file(small_run):
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     patterns = module.rule_patterns(REPO)
-    rules = "".join(p.read_text() for p in (REPO / "workflow/rules").glob("*.smk"))
-    declared = set(re.findall(r"^rule (\w+):", rules, flags=re.MULTILINE)) - {"all"}
+    declared = declared_rules()
     assert set(patterns) == declared
     table = module.rule_table(small_run, patterns)
     assert set(table["rule"]) == declared

@@ -527,6 +527,8 @@ PLAN_COLUMNS = [
     "tau_n2",
     "tau_n3",
 ]
+# what identifies a simulation for seeding: every plan column but its numbering
+KEY_COLUMNS = [c for c in PLAN_COLUMNS if c not in ("sim_id", "pendulum", "noise_setting")]
 
 
 def noise_settings(time_constants: dict[str, Sequence[float]], design: str) -> np.ndarray:
@@ -566,22 +568,7 @@ def simulation_key(row) -> tuple[int, ...]:
     noise time constants (not its position in any list)."""
     from .rng import value_key
 
-    return tuple(
-        value_key(row[c])
-        for c in (
-            "h",
-            "m",
-            "inertia",
-            "kp",
-            "ki",
-            "kd",
-            "k",
-            "inv_omega_n",
-            "tau_n1",
-            "tau_n2",
-            "tau_n3",
-        )
-    )
+    return tuple(value_key(row[c]) for c in KEY_COLUMNS)
 
 
 def run_settings(loop: dict, run: dict) -> dict:
