@@ -7,6 +7,13 @@ last run against it (one file per job; wildcards such as ``{scatteritem}`` match
 value; run from empty ``results/`` and ``benchmarks/``, or old files are counted too)
 and prints a Markdown table: jobs, total and largest wall time, and peak RSS per rule.
 
+Snakemake samples a job's memory at its start and then every 0.5 s. A job shorter
+than that interval was sampled at most once, as it started (often still the shell
+that launches Python: a few MB, or 0 if caught exiting), or not at all (``NA``,
+which Snakemake treats as benign). Such a job's memory is not measured: it counts
+for wall time but not for peak RSS, and a rule none of whose jobs was measured shows
+``n/a`` (and gets the 500 MB floor in ``--profile``).
+
     python bench/rule_resources.py [--workdir DIR] [--profile]
 
 The README's table comes from its output after a full ``snakemake -j2`` from empty
@@ -29,6 +36,7 @@ import pandas as pd
 import yaml
 
 REPO = Path(__file__).resolve().parents[1]
+SAMPLING_INTERVAL_S = 0.5  # snakemake.benchmark.BENCHMARK_INTERVAL_SHORT
 RULE = re.compile(r'^rule (\w+):.*?^    benchmark:\n        "([^"]+)"', re.MULTILINE | re.DOTALL)
 
 
@@ -65,14 +73,17 @@ def rule_table(workdir: Path, patterns: dict[str, str]) -> pd.DataFrame:
         mine = sorted(f for f in files if owners[f] == [rule])
         if not mine:
             continue
-        bench = pd.concat([pd.read_csv(workdir / f, sep="\t") for f in mine])
+        bench = pd.concat([pd.read_csv(workdir / f, sep="\t", na_values=["NA", "-"]) for f in mine])
+        rss = pd.to_numeric(bench["max_rss"], errors="raise")
+        rss = rss.where((bench["s"] >= SAMPLING_INTERVAL_S) & (rss > 0))  # else not measured
         rows.append(
             {
                 "rule": rule,
                 "jobs": len(mine),
+                "jobs_measured": int(rss.notna().sum()),
                 "wall_s_total": float(bench["s"].sum()),
                 "wall_s_max_job": float(bench["s"].max()),
-                "peak_rss_mb": float(bench["max_rss"].max()),
+                "peak_rss_mb": float(rss.max()) if rss.notna().any() else math.nan,
             }
         )
     return pd.DataFrame(rows)
@@ -85,9 +96,10 @@ def markdown(table: pd.DataFrame) -> str:
         "|---|---:|---:|---:|---:|",
     ]
     for row in table.itertuples():
+        rss = "n/a" if math.isnan(row.peak_rss_mb) else f"{row.peak_rss_mb:.0f}"
         lines.append(
             f"| `{row.rule}` | {row.jobs} | {row.wall_s_total:.1f} | {row.wall_s_max_job:.1f} "
-            f"| {row.peak_rss_mb:.0f} |"
+            f"| {rss} |"
         )
     lines.append(
         f"| **all rules** | {table['jobs'].sum()} | {table['wall_s_total'].sum():.1f} | "
@@ -100,7 +112,8 @@ def slurm_resources(table: pd.DataFrame) -> dict[str, dict[str, int]]:
     """Per-rule SLURM requests with a margin over what the rule measured."""
     resources = {}
     for row in table.itertuples():
-        mem = max(500, int(math.ceil(2 * row.peak_rss_mb / 250) * 250))
+        peak = 0.0 if math.isnan(row.peak_rss_mb) else row.peak_rss_mb  # never measured
+        mem = max(500, int(math.ceil(2 * peak / 250) * 250))
         runtime = max(5, int(math.ceil(10 * row.wall_s_max_job / 60)))
         resources[row.rule] = {"mem_mb": mem, "runtime": runtime, "cpus_per_task": 1}
     return resources

@@ -454,17 +454,22 @@ def test_killed_mid_simulation_the_rerun_gives_the_same_tables(small_run, tmp_pa
 
 def test_every_rule_leaves_its_own_benchmark_file(small_run):
     """bench/rule_resources.py (the README's per-rule table) sees every rule, each
-    benchmark file matched by exactly one rule's pattern."""
-    import importlib.util
+    benchmark file matched by exactly one rule's pattern.
 
-    spec = importlib.util.spec_from_file_location(
-        "rule_resources", REPO / "bench/rule_resources.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    Snakemake samples memory at a job's start and every 0.5 s, so a job shorter than
+    that has no measured memory (``NA``, or the launching shell's); only rules whose
+    largest job ran for a second must have a peak RSS, every other rule's is positive
+    or missing."""
+    from test_rule_resources import load_rule_resources
+
+    module = load_rule_resources()
     patterns = module.rule_patterns(REPO)
     declared = declared_rules()
     assert set(patterns) == declared
     table = module.rule_table(small_run, patterns)
     assert set(table["rule"]) == declared
-    assert (table["wall_s_total"] > 0).all() and (table["peak_rss_mb"] > 0).all()
+    assert (table["wall_s_total"] > 0).all()
+    assert (table["peak_rss_mb"].isna() | (table["peak_rss_mb"] > 0)).all()
+    long_running = table[table["wall_s_max_job"] >= 1.0]
+    assert len(long_running) >= len(table) // 2, "the small run's jobs are all sub-second"
+    assert (long_running["peak_rss_mb"] > 0).all(), long_running
