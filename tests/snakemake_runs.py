@@ -9,6 +9,7 @@ receives results/, logs/ and benchmarks/.
 from __future__ import annotations
 
 import hashlib
+import os
 import re
 import shutil
 import subprocess
@@ -43,8 +44,18 @@ def snakemake(
     env: dict[str, str] | None = None,
     timeout: float | None = None,
 ) -> subprocess.CompletedProcess[str]:
-    """Run Snakemake on ``workdir``; with ``check``, fail showing its output."""
+    """Run Snakemake on ``workdir``; with ``check``, fail showing its output.
+
+    The environment is ``env`` (default: this process's) without the variables that
+    would change the run behind the test's back: ``SNAKEMAKE_PROFILE`` and those of an
+    enclosing SLURM job (``SLURM_*`` but ``SLURM_CONF``, which the SLURM test sets).
+    """
     cmd = snakemake_cmd(workdir, *args)
+    env = {
+        k: v
+        for k, v in (os.environ if env is None else env).items()
+        if k != "SNAKEMAKE_PROFILE" and not (k.startswith("SLURM_") and k != "SLURM_CONF")
+    }
     proc = subprocess.run(
         cmd, capture_output=True, text=True, cwd=workdir, env=env, timeout=timeout
     )

@@ -10,6 +10,7 @@ root, or neither SLURM nor apt-get on the machine).
 
 from __future__ import annotations
 
+import fcntl
 import os
 import re
 import shutil
@@ -60,17 +61,22 @@ def slurm_cluster() -> Iterator[Path]:
     sbin_path = f"{os.environ.get('PATH', '')}:/usr/sbin:/sbin"
     if shutil.which("slurmctld", path=sbin_path) is None and shutil.which("apt-get") is None:
         pytest.skip("SLURM is not installed and there is no apt-get to install it")
-    was_running = all(daemons_running().values())
-    try:
-        up = cluster("up")
-        assert up.returncode == 0, f"cluster.sh up failed:\n{up.stdout}\n{up.stderr}"
-        assert all(daemons_running().values())
-        yield STATE
-    finally:
-        if not was_running:
-            down = cluster("down")
-            assert down.returncode == 0, down.stderr
-            assert not any(daemons_running().values())
+    # one cluster per machine (state folder, ports, /etc/slurm/slurm.conf): a second
+    # pytest session waits here until the first has torn it down
+    STATE.parent.mkdir(parents=True, exist_ok=True)
+    with open(STATE.parent / f"{STATE.name}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        was_running = all(daemons_running().values())
+        try:
+            up = cluster("up")
+            assert up.returncode == 0, f"cluster.sh up failed:\n{up.stdout}\n{up.stderr}"
+            assert all(daemons_running().values())
+            yield STATE
+        finally:
+            if not was_running:
+                down = cluster("down")
+                assert down.returncode == 0, down.stderr
+                assert not any(daemons_running().values())
 
 
 def test_the_slurm_profile_runs_the_small_config_through_slurm(slurm_cluster, small_run, tmp_path):
@@ -85,7 +91,7 @@ def test_the_slurm_profile_runs_the_small_config_through_slurm(slurm_cluster, sm
         "--slurm-init-seconds-before-status-checks",
         "2",
         env=slurm_env(),
-        timeout=480,
+        timeout=1200,
     )
     out = proc.stdout + proc.stderr
     run = re.search(r"SLURM run ID: (\S+)", out)

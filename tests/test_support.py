@@ -5,6 +5,8 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+import tempfile
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -43,6 +45,21 @@ def test_atomic_write_leaves_nothing_behind_on_failure(tmp_path):
         raise RuntimeError("boom")
     assert not target.exists()
     assert list(target.parent.iterdir()) == []
+
+
+def test_atomic_write_removes_a_killed_attempts_temporary_only(tmp_path):
+    target = tmp_path / "table.csv"
+    # what a SIGKILLed attempt leaves: tempfile.mkstemp's name for this target
+    fd, killed = tempfile.mkstemp(prefix=".table.csv.", suffix=".csv", dir=tmp_path)
+    os.close(fd)
+    keep = [tmp_path / ".table.csv.not-temp.csv", tmp_path / ".other.csv.abcdefgh.csv"]
+    for path in keep:
+        path.write_text("not ours")
+    with io.atomic_path(target) as tmp:
+        tmp.write_text("done")
+    assert target.read_text() == "done"
+    assert sorted(tmp_path.iterdir()) == sorted([target, *keep])
+    assert not Path(killed).exists()
 
 
 def test_write_table_round_trips_and_has_the_usual_mode(tmp_path):

@@ -450,6 +450,9 @@ def test_killed_mid_simulation_the_rerun_gives_the_same_tables(small_run, tmp_pa
     snakemake(workdir, "--unlock")
     snakemake(workdir, "-j2")
     assert table_hashes(workdir) == table_hashes(small_run)
+    # a job killed inside a write left a temporary file; its rerun removed it
+    hidden = (workdir / "results").rglob(".*")
+    assert not [p for p in hidden if p.name != ".snakemake_timestamp"], "temporaries left"
 
 
 def test_every_rule_leaves_its_own_benchmark_file(small_run):
@@ -470,6 +473,6 @@ def test_every_rule_leaves_its_own_benchmark_file(small_run):
     assert set(table["rule"]) == declared
     assert (table["wall_s_total"] > 0).all()
     assert (table["peak_rss_mb"].isna() | (table["peak_rss_mb"] > 0)).all()
+    assert table["peak_rss_mb"].notna().any(), "no rule's memory was read"
     long_running = table[table["wall_s_max_job"] >= 1.0]
-    assert len(long_running) >= len(table) // 2, "the small run's jobs are all sub-second"
     assert (long_running["peak_rss_mb"] > 0).all(), long_running

@@ -8,8 +8,10 @@ that an interrupted job never leaves a half-written table or figure behind.
 from __future__ import annotations
 
 import contextlib
+import glob
 import logging
 import os
+import re
 import sys
 import tempfile
 from collections.abc import Iterator
@@ -25,10 +27,18 @@ __all__ = ["atomic_path", "save_figure", "setup_logging", "write_table"]
 def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
     """Yield a temporary path beside ``path``; on success rename it onto ``path``.
 
-    On an exception the temporary file is removed and ``path`` is left untouched.
+    On an exception the temporary file is removed and ``path`` is left untouched. A
+    job killed outright (SIGKILL, a node lost) cannot remove its temporary file, so
+    temporaries of an earlier attempt at the same ``path`` (``.<name>.XXXXXXXX<suffix>``)
+    are removed first: the rerun Snakemake makes of the killed job leaves none behind.
+    Snakemake never runs two jobs writing the same file at once, so they are stale.
     """
     target = Path(path)
     target.parent.mkdir(parents=True, exist_ok=True)
+    stale = re.compile(rf"\.{re.escape(target.name)}\.[A-Za-z0-9_]{{8}}{re.escape(target.suffix)}")
+    for old in target.parent.glob(f".{glob.escape(target.name)}.*"):
+        if stale.fullmatch(old.name) and old.is_file():
+            old.unlink(missing_ok=True)
     fd, tmp_name = tempfile.mkstemp(
         prefix=f".{target.name}.", suffix=target.suffix, dir=target.parent
     )

@@ -71,9 +71,9 @@ install_packages() {
     command -v apt-get >/dev/null || die "slurm-wlm/munge are not installed and there is no apt-get"
     echo "cluster.sh: installing munge and slurm-wlm (apt)" >&2
     export DEBIAN_FRONTEND=noninteractive
-    apt-get install -y -q --no-install-recommends munge slurm-wlm >"$DIR/apt.log" 2>&1 ||
+    apt-get install -y -q -o DPkg::Lock::Timeout=300 --no-install-recommends munge slurm-wlm >"$DIR/apt.log" 2>&1 ||
         { apt-get update -q >>"$DIR/apt.log" 2>&1 &&
-            apt-get install -y -q --no-install-recommends munge slurm-wlm >>"$DIR/apt.log" 2>&1; } ||
+            apt-get install -y -q -o DPkg::Lock::Timeout=300 --no-install-recommends munge slurm-wlm >>"$DIR/apt.log" 2>&1; } ||
         die "apt-get install munge slurm-wlm failed (see $DIR/apt.log)"
     for tool in munged slurmctld slurmd sinfo squeue sbatch srun; do
         command -v "$tool" >/dev/null || die "$tool is missing after installing munge and slurm-wlm"
