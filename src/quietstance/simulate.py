@@ -42,6 +42,7 @@ time series of the whole batch is kept. The kernel runs the systems one after an
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import time
 from collections.abc import Sequence
@@ -113,24 +114,15 @@ class BatchSystems:
         return int(np.asarray(self.kp).shape[0])
 
     def take(self, idx: np.ndarray) -> BatchSystems:
-        """The sub-batch at indices ``idx``."""
-        fields = {
-            name: np.asarray(getattr(self, name), dtype=float)[idx]
-            for name in (
-                "h",
-                "m",
-                "inertia",
-                "kp",
-                "ki",
-                "kd",
-                "k",
-                "b",
-                "tau",
-                "inv_omega_n",
-                "derivative_n",
-            )
-        }
-        return BatchSystems(**fields, g=self.g)
+        """The sub-batch at indices ``idx`` (every per-system array indexed; ``g`` kept)."""
+        return dataclasses.replace(
+            self,
+            **{
+                f.name: np.asarray(getattr(self, f.name), dtype=float)[idx]
+                for f in dataclasses.fields(self)
+                if f.name != "g"
+            },
+        )
 
 
 @dataclass(frozen=True)
