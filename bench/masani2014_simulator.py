@@ -6,9 +6,9 @@ closed-loop transfer function from each noise to the ankle angle). Ours:
 ``quietstance.simulate.simulate_batch`` on the same systems, which also computes every
 derivative quantity and covariance on the fly. Both are run in this one process on the
 same accepted configurations of the Appendix 2 grid, and the script prints simulated
-seconds per wall-clock second for each and their ratio. It also checks that both give
-the same COM sway (RMS within a few %: the Pade model and the ZOH discretisation differ
-slightly).
+seconds per wall-clock second for each and their ratio. It also prints the ratio of
+their COM sway RMS, for the reader to check that both simulate the same loop (within a
+few %: the Pade model and the ZOH discretisation differ slightly).
 
 Usage:  python bench/masani2014_simulator.py [n_systems] [seconds]
 """

@@ -102,3 +102,15 @@ def table_hashes(workdir: Path) -> dict[str, str]:
         for p in paths
         if "chunks" not in p.relative_to(workdir).parts
     }
+
+
+def load_rule_resources():
+    """bench/rule_resources.py as a module (a script, not part of the package)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "rule_resources", REPO / "bench/rule_resources.py"
+    )
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module

@@ -2,15 +2,12 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pandas as pd
 import pytest
 import yaml
+from snakemake_runs import REPO
 
 from quietstance.claims import evaluate, to_markdown
-
-REPO = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture
@@ -104,6 +101,21 @@ def test_reductions_and_criteria(root, ours, paper, criterion, value, verdict):
     assert out["ours"] == value
     assert out["verdict"] == verdict
     assert (out["reason"] != "") == (verdict != "reproduced")
+
+
+@pytest.mark.parametrize(
+    ("ours", "words"),
+    [
+        ({"select": {"methd": "CR"}, "column": "err", "reduce": "max"}, "column 'methd'"),
+        ({"select": {"a": {"near": 0}}, "column": "err", "reduce": "max"}, "operator 'near'"),
+        ({"select": {"method": "CR"}, "column": "err"}, "needs one row"),
+        ({"column": "err", "reduce": "median"}, "reduction 'median'"),
+    ],
+    ids=["mistyped-column", "unknown-operator", "value-of-several-rows", "unknown-reduction"],
+)
+def test_a_mistake_in_the_spec_is_an_error_not_a_missing_value(root, ours, words):
+    with pytest.raises((KeyError, ValueError), match=words):
+        evaluate([claim(ours, 1.0, {"above": 0.0})], root)
 
 
 def test_not_built_and_markdown(root):

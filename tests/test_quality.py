@@ -2,16 +2,18 @@
 
 from __future__ import annotations
 
+import re
 import subprocess
 import sys
+import tomllib
+from itertools import chain
 from pathlib import Path
 
 import jsonschema
 import pytest
 import yaml
-from snakemake_runs import declared_rules
+from snakemake_runs import REPO, declared_rules
 
-REPO = Path(__file__).resolve().parents[1]
 SCHEMA = yaml.safe_load((REPO / "workflow/schemas/config.schema.yaml").read_text())
 
 
@@ -102,20 +104,11 @@ def test_environment_has_one_source_of_truth():
             name, version = line.split("==")
             pins[name.lower().replace("_", "-")] = version
     # every direct dependency of the package, the workflow and the tests is pinned
-    for name in [
-        "numpy",
-        "scipy",
-        "pandas",
-        "matplotlib",
-        "control",
-        "statsmodels",
-        "snakemake",
-        "pyyaml",
-        "jsonschema",
-        "pytest",
-        "ruff",
-        "snakefmt",
-    ]:
+    project = tomllib.loads((REPO / "pyproject.toml").read_text())["project"]
+    direct = [*project["dependencies"], *chain(*project["optional-dependencies"].values())]
+    names = [re.split(r"[<>=!~\[; ]", d, maxsplit=1)[0].lower().replace("_", "-") for d in direct]
+    assert {"numpy", "scipy", "snakemake", "pytest", "shfmt-py"} <= set(names)
+    for name in names:
         assert name in pins, f"{name} is not pinned in envs/requirements.txt"
     conda = yaml.safe_load((REPO / "envs/quietstance.yaml").read_text())
     pip_section = next(d["pip"] for d in conda["dependencies"] if isinstance(d, dict))

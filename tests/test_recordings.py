@@ -17,6 +17,7 @@ from quietstance.recordings import (
     analyse_trial,
     anthropometry,
 )
+from quietstance.screening import gains_from_table, screen
 from quietstance.stats import group_tests, regressions
 
 GROUP = {
@@ -39,19 +40,16 @@ SCREEN = {"phase_margin_deg": 5.0, "gain_margin_db": 2.0, "gain_margin_reading":
 
 def _cohort(deviation=0.0):
     body = {
-        "b": 5.0,
-        "tau": 0.08,
         "laser_height_fraction": 0.59,
         "deviation_sd": {"m": deviation, "h": deviation, "k": deviation},
     }
-    return draw_cohort({"young": GROUP, "elderly": GROUP}, body, SCREEN, seed=3)
+    return draw_cohort({"young": GROUP, "elderly": GROUP}, body, SCREEN, seed=3, b=5.0, tau=0.08)
 
 
 def _record(cohort, sensors, duration=12.0, n_trials=1):
     return {
         s["id"]: record_subject(
             s,
-            i,
             n_trials=n_trials,
             duration=duration,
             transient=3.0,
@@ -63,7 +61,7 @@ def _record(cohort, sensors, duration=12.0, n_trials=1):
             seed=1,
             differentiator=Differentiator(),
         )
-        for i, (_, s) in enumerate(cohort.iterrows())
+        for _, s in cohort.iterrows()
     }
 
 
@@ -93,10 +91,29 @@ def test_the_regressions_are_the_papers_anthropometry():
 
 def test_cohort_draws_are_screened_and_deviate_from_the_regressions():
     cohort = _cohort(deviation=0.05)
-    assert len(cohort) == 4 and (cohort["draws"] >= 1).all()
+    assert len(cohort) == 4
+    assert list(cohort["sex"]) == ["F", "M", "F", "M"]
+    # a Kd spread that the screen often rejects (no Kd near 0 is accepted): some subjects
+    # need redraws, and every subject's true loop passes the screen it was drawn under
+    wide = {**GROUP, "n": 6, "gains": {**GROUP["gains"], "kd": [60.0, 60.0]}}
+    body = {"laser_height_fraction": 0.59, "deviation_sd": {"m": 0.05, "h": 0.05, "k": 0.05}}
+    screened = draw_cohort({"young": wide}, body, SCREEN, seed=3, b=5.0, tau=0.08)
+    assert (screened["draws"] > 1).any()
+    true_bodies = screened.rename(columns={"true_m": "m", "true_h": "h", "true_inertia": "inertia"})
+    verdict = screen(
+        gains_from_table(true_bodies, 5.0, 0.08, np.inf),
+        phase_margin_deg=SCREEN["phase_margin_deg"],
+        gain_margin_db=SCREEN["gain_margin_db"],
+    )
+    assert verdict["accepted_upper"].all()
     ratio = cohort["true_h"] / (0.52 * cohort["height"])
     assert not np.allclose(ratio, 1.0)
-    assert list(cohort["sex"]) == ["F", "M", "F", "M"]
+    # with no individual deviation the true body is the analysis's regression
+    exact = _cohort(deviation=0.0)
+    for _, s in exact.iterrows():
+        est = anthropometry(s["mass"], s["height"])
+        assert (s["true_m"], s["true_h"]) == pytest.approx((est.m, est.h), rel=1e-12)
+        assert s["true_inertia"] == pytest.approx(est.inertia, rel=1e-12)
 
 
 @pytest.fixture(scope="module")

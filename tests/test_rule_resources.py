@@ -2,24 +2,13 @@
 
 from __future__ import annotations
 
-import importlib.util
 import math
 from pathlib import Path
 
 import pytest
+from snakemake_runs import load_rule_resources
 
-REPO = Path(__file__).resolve().parents[1]
 HEADER = "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
-
-
-def load_rule_resources():
-    """The script as a module (it is not part of the package)."""
-    spec = importlib.util.spec_from_file_location(
-        "rule_resources", REPO / "bench/rule_resources.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def write_bench(path: Path, seconds: float, rss: str) -> None:

@@ -79,6 +79,7 @@ def test_verdicts_agree_with_pade_poles_and_nyquist_response(screened):
 def test_gain_margins_are_where_a_gain_change_destabilises(screened):
     # scale the Pade loop by just under and just over each reported margin
     sample = screened[screened["stable"]].sample(60, random_state=7)
+    checked = {"upper": 0, "lower": 0}
     for _, row in sample.iterrows():
         loop = _pade_loop(row)
 
@@ -89,8 +90,11 @@ def test_gain_margins_are_where_a_gain_change_destabilises(screened):
         upper, lower = row["min_upper_gain_margin_db"], row["max_lower_gain_margin_db"]
         if np.isfinite(upper) and upper < 40:
             assert stable_at(upper - 0.05) and not stable_at(upper + 0.05), row.to_dict()
+            checked["upper"] += 1
         if np.isfinite(lower) and lower > -40:
             assert stable_at(lower + 0.05) and not stable_at(lower - 0.05), row.to_dict()
+            checked["lower"] += 1
+    assert checked["upper"] >= 50 and checked["lower"] >= 50, checked  # 58 and 60 of 60
 
 
 def test_phase_margin_is_the_loop_delay_that_destabilises(screened):

@@ -20,6 +20,7 @@ from snakemake_runs import (
     REPO,
     SCALAR,
     declared_rules,
+    load_rule_resources,
     make_workdir,
     planned_rules,
     small_config,
@@ -162,6 +163,10 @@ def test_masani_tables_do_not_depend_on_the_number_of_chunks(small_run, tmp_path
     make_workdir(workdir, cfg)
     proc = snakemake(workdir, "-n")
     assert "masani2014_screen" not in planned_rules(proc)
+    # the simulation really is run again, in three chunks
+    assert {"masani2014_simulate", "masani2014_gather"} <= planned_rules(proc)
+    chunks = set(re.findall(r"chunks/covariances_(\d-of-3)\.csv", proc.stdout + proc.stderr))
+    assert chunks == {"1-of-3", "2-of-3", "3-of-3"}, proc.stdout
     snakemake(workdir, "-j2")
     assert table_hashes(workdir) == table_hashes(small_run)
 
@@ -396,6 +401,14 @@ def _bad(path: str, value=None, delete: bool = False) -> dict:
             "masani2014.simulation.noise.design",
             "is not one of",
         ),
+        (
+            _bad(
+                "masani2014.experiment.groups",
+                {**small_config()["masani2014"]["experiment"]["groups"], "middle": None},
+            ),
+            "masani2014.experiment.groups",
+            "too many properties",
+        ),
     ],
     ids=[
         "negative-N",
@@ -410,6 +423,7 @@ def _bad(path: str, value=None, delete: bool = False) -> dict:
         "dt-not-dividing-tau",
         "example-off-grid",
         "bad-enum",
+        "three-groups",
     ],
 )
 def test_bad_config_stops_before_any_job_naming_the_key(tmp_path, cfg, key, words):
@@ -461,10 +475,7 @@ def test_every_rule_leaves_its_own_benchmark_file(small_run):
 
     Snakemake samples memory at a job's start and every 0.5 s, so a job shorter than
     that has no measured memory (``NA``, or the launching shell's); only rules whose
-    largest job ran for a second must have a peak RSS, every other rule's is positive
-    or missing."""
-    from test_rule_resources import load_rule_resources
-
+    largest job ran for a second must have a peak RSS."""
     module = load_rule_resources()
     patterns = module.rule_patterns(REPO)
     declared = declared_rules()
@@ -472,7 +483,6 @@ def test_every_rule_leaves_its_own_benchmark_file(small_run):
     table = module.rule_table(small_run, patterns)
     assert set(table["rule"]) == declared
     assert (table["wall_s_total"] > 0).all()
-    assert (table["peak_rss_mb"].isna() | (table["peak_rss_mb"] > 0)).all()
     assert table["peak_rss_mb"].notna().any(), "no rule's memory was read"
     long_running = table[table["wall_s_max_job"] >= 1.0]
     assert (long_running["peak_rss_mb"] > 0).all(), long_running

@@ -35,6 +35,11 @@ import pandas as pd
 __all__ = ["evaluate", "to_markdown"]
 
 
+class NoValue(LookupError):
+    """The run has no row for a claim (e.g. a small config without that grid point):
+    the claim is "not computed". Mistakes in the spec itself raise KeyError/ValueError."""
+
+
 def _select(table: pd.DataFrame, select: dict[str, Any] | None) -> pd.DataFrame:
     mask = pd.Series(True, index=table.index)
     for col, cond in (select or {}).items():
@@ -68,7 +73,7 @@ def _reduce(rows: pd.DataFrame, spec: dict[str, Any]) -> Any:
     if op == "count":
         return float(len(rows))
     if rows.empty:
-        raise ValueError("claims: the selection is empty")
+        raise NoValue("the selection is empty")
     if op == "value":
         if len(rows) != 1:
             raise ValueError(f"claims: 'value' needs one row, the selection has {len(rows)}")
@@ -150,7 +155,7 @@ def evaluate(spec: list[dict[str, Any]], root: str | Path = ".") -> pd.DataFrame
         table = pd.read_csv(Path(root) / ours_spec["table"])
         try:
             value = _reduce(_select(table, ours_spec.get("select")), ours_spec)
-        except (KeyError, ValueError) as exc:  # e.g. a small config without that row
+        except NoValue as exc:  # e.g. a small config without that row
             rows.append(
                 {
                     **base,

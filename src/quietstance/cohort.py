@@ -17,15 +17,17 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from .bodies import STANDARD_GRAVITY
 from .loop import LoopGains
 from .posturography import Differentiator
+from .recordings import anthropometry
 from .rng import make_rng
-from .screening import screen
+from .screening import frequency_grid, screen
 from .simulate import QUANTITIES, SOURCES, BatchSystems, simulate_batch
 
 __all__ = ["draw_cohort", "record_subject", "write_recordings", "write_subjects", "write_trials"]
 
-G = 9.81
+G = STANDARD_GRAVITY
 
 
 def _positive_normal(rng, mean, sd, floor):
@@ -37,7 +39,16 @@ def _positive_normal(rng, mean, sd, floor):
 
 
 def draw_cohort(
-    groups: dict, body_cfg: dict, screening: dict, seed: int, max_draws: int = 200
+    groups: dict,
+    body_cfg: dict,
+    screening: dict,
+    seed: int,
+    *,
+    b: float,
+    tau: float,
+    g: float = G,
+    derivative_n: float = np.inf,
+    max_draws: int = 200,
 ) -> pd.DataFrame:
     """Draw every subject (one row each, public and true properties together).
 
@@ -45,9 +56,20 @@ def draw_cohort(
     means and SDs, gain means and SDs and noise SD means with a log-normal spread;
     ``body_cfg`` holds the SDs of the individual deviations from the regressions and
     the laser height fraction. Subject j of group g draws from
-    make_rng(seed, "cohort", g, j); a gain draw whose loop the screen rejects is drawn
-    again (at most ``max_draws`` times).
+    make_rng(seed, "cohort", g, j); a gain draw whose loop (``b`` N m s/rad, ``tau`` s,
+    ``g`` m/s^2, ``derivative_n`` rad/s as in :func:`quietstance.simulate.loop_constants`)
+    the screen rejects is drawn again (at most ``max_draws`` times). ``screening``: the
+    margins, ``gain_margin_reading`` and, optionally, the frequency grid
+    (``omega_min``, ``omega_max``, ``points_per_decade``; else
+    :func:`~quietstance.screening.frequency_grid`'s defaults).
     """
+    omega = frequency_grid(
+        **{
+            key: screening[key]
+            for key in ("omega_min", "omega_max", "points_per_decade")
+            if key in screening
+        }
+    )
     rows = []
     for group, cfg in groups.items():
         for j in range(int(cfg["n"])):
@@ -56,11 +78,12 @@ def draw_cohort(
             age = _positive_normal(rng, cfg["age"][0], cfg["age"][1], 18.0)
             height = _positive_normal(rng, cfg["height_cm"][0], cfg["height_cm"][1], 120.0) / 100
             mass = _positive_normal(rng, cfg["weight_kg"][0], cfg["weight_kg"][1], 30.0)
-            dev = body_cfg["deviation_sd"]
-            m_true = 0.971 * mass * (1 + dev["m"] * rng.standard_normal())
-            h_true = 0.520 * height * (1 + dev["h"] * rng.standard_normal())
-            k_true = 1.32 * (1 + dev["k"] * rng.standard_normal())
-            inertia_true = k_true * m_true * h_true**2
+            # the true body: the analysis's regressions, each off by an individual factor
+            est, dev = anthropometry(mass, height), body_cfg["deviation_sd"]
+            m_true = est.m * (1 + dev["m"] * rng.standard_normal())
+            h_true = est.h * (1 + dev["h"] * rng.standard_normal())
+            shape = 1 + dev["k"] * rng.standard_normal()  # I / (m h^2) off the regression's
+            inertia_true = est.inertia * (m_true / est.m) * (h_true / est.h) ** 2 * shape
             for attempt in range(max_draws):  # noqa: B007 - the count is recorded
                 gains = {
                     name: max(0.0, rng.normal(*cfg["gains"][name]))
@@ -73,14 +96,16 @@ def draw_cohort(
                         ki=[gains["ki"]],
                         kd=[gains["kd"]],
                         k=[gains["k"]],
-                        b=float(body_cfg["b"]),
-                        tau=float(body_cfg["tau"]),
+                        b=float(b),
+                        tau=float(tau),
                         inv_omega_n=[inv_wn],
-                        mgh=[m_true * G * h_true],
+                        mgh=[m_true * g * h_true],
                         inertia=[inertia_true],
+                        derivative_n=float(derivative_n),
                     ),
                     phase_margin_deg=screening["phase_margin_deg"],
                     gain_margin_db=screening["gain_margin_db"],
+                    omega=omega,
                 )
                 if bool(verdict[f"accepted_{screening['gain_margin_reading']}"].iloc[0]):
                     break
@@ -118,7 +143,6 @@ def draw_cohort(
 
 def record_subject(
     subject: pd.Series,
-    key: int,
     *,
     n_trials: int,
     duration: float,
@@ -130,9 +154,13 @@ def record_subject(
     sensor_sd: dict,
     seed: int,
     differentiator: Differentiator,
+    g: float = G,
+    derivative_n: float = np.inf,
 ) -> list[pd.DataFrame]:
-    """Simulate and measure the trials of one subject (see module doc); ``key`` is the
-    subject's number, which seeds its trials and its sensor noise.
+    """Simulate and measure the trials of one subject (see module doc); the subject's
+    ``id`` seeds its trials and its sensor noise (so a subject's recordings do not
+    depend on who else is in the cohort). The loop is the
+    cohort's: ``b``, ``tau``, ``g`` and ``derivative_n`` as in :func:`draw_cohort`.
 
     COP = T / (m g) and f_AP = m h theta'' with theta'' = (m g h theta - T) / I (the
     feet are not modelled), laser_d = h_laser theta; white sensor noise of SD
@@ -152,14 +180,14 @@ def record_subject(
         b=one(b),
         tau=one(tau),
         inv_omega_n=one(subject["inv_omega_n"]),
-        derivative_n=one(np.inf),
-        g=G,
+        derivative_n=one(derivative_n),
+        g=float(g),
     )
-    index = int(key)
+    subject_id = str(subject["id"])
     result = simulate_batch(
         systems,
         np.tile(np.asarray(noise_taus, float), (n, 1)),
-        keys=[(index, trial) for trial in range(n)],
+        keys=[(subject_id, trial) for trial in range(n)],
         seed=seed,
         dt=dt,
         duration=duration,
@@ -176,15 +204,15 @@ def record_subject(
     for trial in range(n):
         series = result.examples[trial]  # (Q, 3, samples)
         theta = sd @ series[q_com] / h
-        torque = sd @ series[q_cop] * m * G
-        accel = (m * G * h * theta - torque) / inertia
-        rng = make_rng(seed, "sensors", index, trial)
+        torque = sd @ series[q_cop] * m * g
+        accel = (m * g * h * theta - torque) / inertia
+        rng = make_rng(seed, "sensors", subject_id, trial)
         samples = theta.size
         trials.append(
             pd.DataFrame(
                 {
                     "time": np.arange(samples) / fs,
-                    "cop_ap": torque / (m * G) + sensor_sd["cop_ap"] * rng.standard_normal(samples),
+                    "cop_ap": torque / (m * g) + sensor_sd["cop_ap"] * rng.standard_normal(samples),
                     "f_ap": m * h * accel + sensor_sd["f_ap"] * rng.standard_normal(samples),
                     "laser_d": subject["laser_height"] * theta
                     + sensor_sd["laser_d"] * rng.standard_normal(samples),

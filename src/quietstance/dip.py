@@ -22,6 +22,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .bodies import STANDARD_GRAVITY
+
 __all__ = [
     "DoublePendulum",
     "closed_loop",
@@ -49,7 +51,7 @@ class DoublePendulum:
     l2: float
     c2: float
     j2: float
-    g: float = 9.81
+    g: float = STANDARD_GRAVITY
 
     def mass_matrix(self, q: ArrayLike) -> FloatArray:
         """M(q), shape (..., 2, 2), for q of shape (..., 2)."""
@@ -238,8 +240,7 @@ def identification_study(
     import pandas as pd
 
     from .estimators import (
-        autocorrelation,
-        cr_estimate,
+        cr_estimate_from_data,
         ols_estimate,
         yule_walker_order,
         yule_walker_var,
@@ -269,7 +270,7 @@ def identification_study(
                 order, _ = yule_walker_order(trials, yw_max_order)
                 estimates = {
                     "OLS": (ols_estimate(trials), 1),
-                    f"CR({m})": (cr_estimate(autocorrelation(trials, m + 1), m), 1),
+                    f"CR({m})": (cr_estimate_from_data(trials, m), 1),
                     "YW-AIC": (yule_walker_var(trials, order)[0][0], order),
                 }
                 for method, (a_d, p) in estimates.items():

@@ -62,6 +62,10 @@ class LoopGains:
         shape = np.broadcast_shapes(*(v.shape for v in raw.values()))
         return {k: np.broadcast_to(v, shape) for k, v in raw.items()}
 
+    def take(self, idx) -> LoopGains:
+        """The configurations at ``idx`` (an index into the broadcast shape)."""
+        return LoopGains(**{k: v[idx] for k, v in self.arrays().items()})
+
     @property
     def shape(self) -> tuple[int, ...]:
         return np.broadcast_shapes(*(np.shape(getattr(self, f.name)) for f in fields(self)))

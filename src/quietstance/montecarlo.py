@@ -33,7 +33,7 @@ from .estimators import (
     scalar_ols_expected,
 )
 from .rng import make_rng, value_key
-from .stochastic import ScalarNoise, scalar_response
+from .stochastic import ScalarNoise, draw_scalar_noise, scalar_response
 
 __all__ = [
     "cr_hyperparameter_study",
@@ -77,8 +77,7 @@ def _trial_noise(
     """Standard-normal draws for a chunk: batch shape (len(iterations), len(conditions)).
 
     Trial ``j`` of condition ``c`` in iteration ``i`` draws from
-    ``make_rng(seed, experiment, *c, i, j)``: its initial value, then its N - 1 process
-    draws, then its N measurement draws.
+    ``make_rng(seed, experiment, *c, i, j)``, in :func:`draw_scalar_noise`'s order.
     """
     shape = (len(iterations), len(conditions), n_trials)
     initial = np.empty(shape)
@@ -87,10 +86,10 @@ def _trial_noise(
     for ii, i in enumerate(iterations):
         for ci, cond in enumerate(conditions):
             for j in range(n_trials):
-                rng = make_rng(seed, experiment, *cond, i, j)
-                initial[ii, ci, j] = rng.standard_normal()
-                process[ii, ci, j] = rng.standard_normal(n_samples - 1)
-                measurement[ii, ci, j] = rng.standard_normal(n_samples)
+                one = draw_scalar_noise(make_rng(seed, experiment, *cond, i, j), (), 1, n_samples)
+                initial[ii, ci, j] = one.initial[0]
+                process[ii, ci, j] = one.process[0]
+                measurement[ii, ci, j] = one.measurement[0]
     return ScalarNoise(initial=initial, process=process, measurement=measurement)
 
 

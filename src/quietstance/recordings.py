@@ -35,6 +35,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from .bodies import STANDARD_GRAVITY
 from .posturography import Differentiator, rms
 
 __all__ = [
@@ -51,7 +52,7 @@ __all__ = [
 
 SUBJECT_COLUMNS = ["id", "group", "sex", "age", "mass", "height", "laser_height"]
 TRIAL_COLUMNS = ["time", "cop_ap", "f_ap", "laser_d"]
-G = 9.81
+G = STANDARD_GRAVITY
 #: RMS measure columns and their factors from SI
 MEASURES = {
     "cop_disp_rms_mm": 1e3,

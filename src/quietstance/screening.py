@@ -35,6 +35,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from .bodies import STANDARD_GRAVITY
 from .loop import LoopGains, loop_gain
 
 __all__ = ["frequency_grid", "screen", "stable_ranges"]
@@ -60,7 +61,7 @@ def _bisect(
     gains: LoopGains, rows: np.ndarray, lo: np.ndarray, hi: np.ndarray, func, iterations: int = 50
 ) -> np.ndarray:
     """Refine roots of ``func(L)`` (a real function of L) bracketed in [lo, hi] (rad/s)."""
-    sub = LoopGains(**{k: v[rows] for k, v in gains.arrays().items()})
+    sub = gains.take(rows)
     f_lo = func(_diag_l(sub, lo))
     for _ in range(iterations):
         mid = np.sqrt(lo * hi)
@@ -108,7 +109,6 @@ def screen(
         including the omega = 0 crossing when Ki = 0), ``accepted_upper`` and
         ``accepted_both`` (stable and both margins met under each gain reading).
     """
-    p = gains.arrays()
     if len(gains.shape) != 1:
         raise ValueError("screen() takes a 1-D batch of configurations")
     if omega is None:
@@ -124,7 +124,7 @@ def screen(
     results = []
     for start in range(0, n_cfg, batch):
         idx = np.arange(start, min(n_cfg, start + batch))
-        sub = LoopGains(**{k: v[idx] for k, v in p.items()})
+        sub = gains.take(idx)
         results.append(_screen_batch(sub, omega, phase_margin_deg, gain_margin_db))
     return pd.concat(results, ignore_index=True)
 
@@ -140,7 +140,7 @@ def _screen_batch(gains: LoopGains, omega: np.ndarray, pm_req: float, gm_req: fl
         (np.sign(im[:, :-1]) != np.sign(im[:, 1:])) & (re[:, :-1] < 0) & (re[:, 1:] < 0)
     )
     w_c = _bisect(gains, ci, omega[cj], omega[cj + 1], lambda v: v.imag)
-    l_c = _diag_l(LoopGains(**{k: v[ci] for k, v in p.items()}), w_c)
+    l_c = _diag_l(gains.take(ci), w_c)
     direction = np.where(im[ci, cj] > 0, -1, 1)  # + -> - is counter-clockwise (-1)
     left_of_minus_one = l_c.real < -1.0
     cw = np.zeros(n, dtype=int)
@@ -168,7 +168,7 @@ def _screen_batch(gains: LoopGains, omega: np.ndarray, pm_req: float, gm_req: fl
     # --- gain crossovers |L| = 1
     gi, gj = np.nonzero(np.sign(mag[:, :-1] - 1) != np.sign(mag[:, 1:] - 1))
     w_g = _bisect(gains, gi, omega[gj], omega[gj + 1], lambda v: np.abs(v) - 1.0)
-    l_g = _diag_l(LoopGains(**{k: v[gi] for k, v in p.items()}), w_g)
+    l_g = _diag_l(gains.take(gi), w_g)
     pm = np.degrees(np.angle(-l_g))  # angle(L) + 180 deg, wrapped to (-180, 180]
     min_pm = np.full(n, np.inf)
     np.minimum.at(min_pm, gi, np.abs(pm))
@@ -255,7 +255,7 @@ def build_grid(
 
 
 def gains_from_table(
-    table: pd.DataFrame, b: float, tau: float, derivative_n: float, g: float = 9.81
+    table: pd.DataFrame, b: float, tau: float, derivative_n: float, g: float = STANDARD_GRAVITY
 ) -> LoopGains:
     """The :class:`LoopGains` of every row of a grid table (see :func:`build_grid`)."""
     return LoopGains(

@@ -54,6 +54,7 @@ from numba import njit
 from scipy.linalg import expm
 from scipy.signal import ss2tf
 
+from .bodies import STANDARD_GRAVITY
 from .posturography import Differentiator
 from .rng import make_rng
 
@@ -107,7 +108,7 @@ class BatchSystems:
     tau: np.ndarray
     inv_omega_n: np.ndarray
     derivative_n: np.ndarray
-    g: float = 9.81
+    g: float = STANDARD_GRAVITY
 
     @property
     def size(self) -> int:
@@ -359,7 +360,7 @@ def simulate_batch(
     systems: BatchSystems,
     noise_taus: np.ndarray | None = None,
     *,
-    keys: Sequence[Sequence[int]] | None = None,
+    keys: Sequence[Sequence[int | str]] | None = None,
     seed: int = 0,
     noise_values: Sequence[np.ndarray] | None = None,
     dt: float,
@@ -441,7 +442,6 @@ def simulate_batch(
         if iw not in nms_cache:
             nms_cache[iw] = _nms_filter(iw, dt)
         nb, na = nms_cache[iw]
-        nb = np.concatenate([nb, np.zeros(3 - nb.size)])
         gains = np.array(
             [
                 f["kp"][bi],
@@ -563,10 +563,11 @@ def simulation_key(row) -> tuple[int, ...]:
     return tuple(value_key(row[c]) for c in KEY_COLUMNS)
 
 
-def run_settings(loop: dict, run: dict) -> dict:
-    """The keyword arguments of :func:`run_plan` from the plain loop and run settings
-    (g, b, tau, derivative {form, filter_n}; seed, dt, duration, transient,
-    differentiator {cutoff_hz, order}) that the workflow passes to its rules."""
+def loop_constants(loop: dict) -> dict:
+    """The loop's constants from its plain settings (g m/s^2, b N m s/rad, tau s,
+    derivative {form, filter_n}): ``g``, ``b``, ``tau`` and ``derivative_n`` (rad/s,
+    inf for the ideal derivative of Eq. (A1)), as the screen, the simulations and the
+    synthetic cohort take them."""
     from .loop import derivative_coefficient
 
     return {
@@ -576,6 +577,15 @@ def run_settings(loop: dict, run: dict) -> dict:
         "derivative_n": derivative_coefficient(
             loop["derivative"]["form"], loop["derivative"]["filter_n"]
         ),
+    }
+
+
+def run_settings(loop: dict, run: dict) -> dict:
+    """The keyword arguments of :func:`run_plan` from the plain loop and run settings
+    (see :func:`loop_constants`; seed, dt, duration, transient, differentiator
+    {cutoff_hz, order}) that the workflow passes to its rules."""
+    return {
+        **loop_constants(loop),
         "seed": int(run["seed"]),
         "dt": float(run["dt"]),
         "duration": float(run["duration"]),
@@ -733,9 +743,11 @@ def mix_rms(covariances: pd.DataFrame, sd: Sequence[float]) -> pd.DataFrame:
 __all__ += [
     "PLAN_COLUMNS",
     "REPORT_UNITS",
+    "loop_constants",
     "mix_rms",
     "noise_settings",
     "run_plan",
+    "run_settings",
     "simulation_key",
     "simulation_plan",
 ]

@@ -409,7 +409,7 @@
   paper_value: "< 0.001"
   ours: {table: results/masani2014/experiment/tables/fig2_correlations.csv, column: p, reduce: max}
   criterion: {below: 0.001}
-  reason: "the COP velocity - COM velocity correlation is weaker in our cohort (p = 0.003; see that claim)"
+  reason: "the COP velocity - COM velocity correlation is weaker in our cohort (see that claim)"
 - id: masani_exp_acc_beats_vel
   paper: Masani et al.
   where: Fig. 2B

@@ -132,15 +132,23 @@ MASANI_SIM = config["masani2014"]["simulation"]
 DIFFERENTIATOR = config["posturography"]["differentiator"]
 
 
-def masani_loop_params():
-    """Body and loop constants shared by the Masani simulation rules (plain values)."""
+def masani_controller_params():
+    """The loop constants (g, b, tau, derivative) shared by the Masani simulation and
+    the synthetic cohort's subjects (plain values; quietstance.simulate.loop_constants).
+    """
     return {
-        "pendulums": [dict(p) for p in MASANI_SIM["pendulums"]],
         "g": float(MASANI_SIM["g"]),
         "b": float(MASANI_SIM["b"]),
         "tau": float(MASANI_SIM["tau"]),
         "derivative": dict(MASANI_SIM["derivative"]),
     }
+
+
+def masani_loop_params():
+    """The pendulums and loop constants of the Masani simulation rules (plain values)."""
+    return {
+        "pendulums": [dict(p) for p in MASANI_SIM["pendulums"]]
+    } | masani_controller_params()
 
 
 def masani_run_params():

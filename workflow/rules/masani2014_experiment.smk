@@ -4,6 +4,7 @@
 
 MASANI_EXP = config["masani2014"]["experiment"]
 MASANI_EXP_DIR = "results/masani2014/experiment"
+MASANI_EXP_GROUPS = list(MASANI_EXP["groups"])  # two: Fig. 2A compares them in order
 MASANI_RECORDINGS = (
     f"{MASANI_EXP_DIR}/recordings"
     if MASANI_EXP["source"] == "synthetic"
@@ -33,8 +34,8 @@ rule masani2014_cohort:
         QUIETSTANCE_ENV
     params:
         groups=MASANI_EXP["groups"],
-        body=MASANI_EXP["body"]
-        | {"b": float(MASANI_SIM["b"]), "tau": float(MASANI_SIM["tau"])},
+        body=MASANI_EXP["body"],
+        loop=masani_controller_params(),
         screening=masani_screen_params()
         | {"gain_margin_reading": MASANI_SIM["screening"]["gain_margin_reading"]},
         seed=int(MASANI_EXP["seed"]),
@@ -57,10 +58,8 @@ rule masani2014_record:
         protocol=MASANI_EXP["protocol"],
         sensors=MASANI_EXP["sensors"],
         noise_time_constants=[float(t) for t in MASANI_EXP["noise_time_constants"]],
-        b=float(MASANI_SIM["b"]),
-        tau=float(MASANI_SIM["tau"]),
+        loop=masani_controller_params(),
         seed=int(MASANI_EXP["seed"]),
-        differentiator=dict(DIFFERENTIATOR),
     script:
         "../scripts/masani2014_record.py"
 
@@ -78,7 +77,7 @@ rule masani2014_analyse:
     conda:
         QUIETSTANCE_ENV
     params:
-        groups=list(MASANI_EXP["groups"]),
+        groups=MASANI_EXP_GROUPS,
         fs=float(MASANI_EXP["protocol"]["fs"]),
         analysis=MASANI_EXP["analysis"],
         differentiator=dict(DIFFERENTIATOR),
@@ -100,7 +99,7 @@ rule masani2014_experiment_stats:
     conda:
         QUIETSTANCE_ENV
     params:
-        groups=list(MASANI_EXP["groups"])[:2],
+        groups=MASANI_EXP_GROUPS,
     script:
         "../scripts/masani2014_experiment_stats.py"
 
@@ -127,7 +126,7 @@ rule masani2014_experiment_figure:
     conda:
         QUIETSTANCE_ENV
     params:
-        groups=list(MASANI_EXP["groups"])[:2],
+        groups=MASANI_EXP_GROUPS,
         dpi=int(MASANI_EXP["plot"]["dpi"]),
     script:
         "../scripts/masani2014_experiment_figure.py"

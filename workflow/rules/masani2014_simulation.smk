@@ -206,7 +206,6 @@ rule masani2014_fig5:
         simulations=rules.masani2014_rms.output.simulations,
         contributions=rules.masani2014_stats.output.contributions,
         friedman=rules.masani2014_stats.output.friedman,
-        wilcoxon=rules.masani2014_stats.output.wilcoxon,
         order=rules.masani2014_stats.output.order,
         correlations=rules.masani2014_stats.output.correlations,
         series=rules.masani2014_example.output.series,

@@ -316,9 +316,12 @@ properties:
               torque is less steady (larger force fluctuations at the same effort, as in
               force-steadiness studies), so the fast neuro-mechanical noise n3 is 2.5 times
               larger in the elderly; gains and slow noises are the same. The analysis never
-              sees these values. Each gain draw is screened (and redrawn if rejected).
+              sees these values. Each gain draw is screened (and redrawn if rejected),
+              with the simulation's loop (g, b, tau, derivative) and screening settings.
+              Exactly two groups: Fig. 2A's t-tests compare the first with the second.
             type: object
-            minProperties: 1
+            minProperties: 2
+            maxProperties: 2
             additionalProperties:
               type: object
               additionalProperties: false

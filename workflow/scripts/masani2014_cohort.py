@@ -2,6 +2,7 @@
 
 from quietstance.cohort import draw_cohort
 from quietstance.io import setup_logging, write_table
+from quietstance.simulate import loop_constants
 
 log = setup_logging(snakemake.log[0])
 cohort = draw_cohort(
@@ -9,6 +10,7 @@ cohort = draw_cohort(
     snakemake.params.body,
     snakemake.params.screening,
     snakemake.params.seed,
+    **loop_constants(snakemake.params.loop),
 )
 write_table(cohort, snakemake.output.cohort)
 log.info(

@@ -9,6 +9,7 @@ import pandas as pd
 from quietstance.cohort import record_subject, write_subjects, write_trials
 from quietstance.io import setup_logging
 from quietstance.posturography import Differentiator
+from quietstance.simulate import loop_constants
 
 log = setup_logging(snakemake.log[0])
 cohort = pd.read_csv(snakemake.input.cohort, dtype={"id": str})
@@ -19,28 +20,26 @@ tmp = out.with_name(out.name + ".partial")  # renamed into place only once compl
 shutil.rmtree(tmp, ignore_errors=True)
 write_subjects(tmp, cohort)
 n_written = 0
-for key, (_, subject) in enumerate(cohort.iterrows()):
+for done, (_, subject) in enumerate(cohort.iterrows(), start=1):
     trials = record_subject(
         subject,
-        key,
         n_trials=int(protocol["n_trials"]),
         duration=float(protocol["duration"]),
         transient=float(protocol["transient"]),
         fs=float(protocol["fs"]),
-        b=p.b,
-        tau=p.tau,
         noise_taus=p.noise_time_constants,
         sensor_sd=p.sensors,
         seed=p.seed,
         # the raw signals do not depend on the differentiator (only the kernel's own
         # covariances, unused here, do): the default keeps the rule free of that param
         differentiator=Differentiator(),
+        **loop_constants(p.loop),
     )
     write_trials(tmp, subject["id"], trials, fmt=protocol["format"])  # memory: one subject
     n_written += len(trials)
-    if (key + 1) % 10 == 0 or key + 1 == len(cohort):
+    if done % 10 == 0 or done == len(cohort):
         log.info(
-            "%d/%d subjects recorded in %.0f s", key + 1, len(cohort), time.perf_counter() - started
+            "%d/%d subjects recorded in %.0f s", done, len(cohort), time.perf_counter() - started
         )
 tmp.rename(out)
 log.info("wrote %d trials to %s", n_written, out)

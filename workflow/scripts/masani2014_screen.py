@@ -5,7 +5,6 @@ import time
 import pandas as pd
 
 from quietstance.io import setup_logging, write_table
-from quietstance.loop import derivative_coefficient
 from quietstance.screening import (
     GAIN_READINGS,
     build_grid,
@@ -15,6 +14,7 @@ from quietstance.screening import (
     screening_counts,
     stable_ranges,
 )
+from quietstance.simulate import loop_constants
 
 log = setup_logging(snakemake.log[0])
 loop, grid_cfg, scr = snakemake.params.loop, snakemake.params.grid, snakemake.params.screening
@@ -26,7 +26,7 @@ grid = build_grid(
     grid_cfg["k"],
     grid_cfg["inv_omega_n"],
 )
-n_deriv = derivative_coefficient(loop["derivative"]["form"], loop["derivative"]["filter_n"])
+constants = loop_constants(loop)
 omega = frequency_grid(scr["omega_min"], scr["omega_max"], scr["points_per_decade"])
 log.info(
     "screening %d configurations on %d frequencies (%s derivative)",
@@ -36,7 +36,9 @@ log.info(
 )
 started = time.perf_counter()
 verdicts = screen(
-    gains_from_table(grid, loop["b"], loop["tau"], n_deriv),
+    gains_from_table(
+        grid, constants["b"], constants["tau"], constants["derivative_n"], g=constants["g"]
+    ),
     phase_margin_deg=scr["phase_margin_deg"],
     gain_margin_db=scr["gain_margin_db"],
     omega=omega,
