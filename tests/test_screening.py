@@ -8,11 +8,19 @@ import warnings
 
 import control as ct
 import numpy as np
+import pandas as pd
 import pytest
 
 from quietstance.loop import LoopGains, closed_loop_noise_responses, loop_gain
 from quietstance.posturography import Differentiator
-from quietstance.screening import build_grid, gains_from_table, screen
+from quietstance.screening import (
+    build_grid,
+    gains_from_table,
+    screen,
+    screen_grid,
+    screening_counts,
+    stable_ranges,
+)
 from quietstance.simulate import BatchSystems, simulate_batch
 
 PENDULUMS = [
@@ -228,3 +236,39 @@ def test_unstable_configurations_diverge_and_accepted_ones_stay_bounded(screened
         growth = v120 / v60
     assert np.all(np.isfinite(v120[3:])) and np.all(growth[3:] < 3.0), growth
     assert np.all(~np.isfinite(growth[:3]) | (growth[:3] > 10.0)), growth
+
+
+def test_counts_and_ranges_of_a_hand_made_screen():
+    # two pendulums x kd in {0, 100}, everything else fixed; counted by hand
+    grid = build_grid(PENDULUMS[:2], kp=[100], ki=[0], kd=[0, 100], k=[600], inv_omega_n=[0.1])
+    table = grid.assign(
+        stable=[False, True, True, True],
+        accepted_upper=[False, True, False, True],
+        accepted_both=[False, False, False, True],
+    )
+    counts = screening_counts(table).set_index(["reading", "pendulum", "gain", "value"])
+    cols = ["n_configurations", "n_stable", "n_accepted"]
+    totals = counts.xs("any", level="gain").droplevel("value")
+    assert totals.loc[("upper", "all"), cols].tolist() == [4, 3, 2]
+    assert totals.loc[("both", "average"), cols].tolist() == [2, 1, 0]
+    assert counts.loc[("upper", "all", "kd", 100.0), cols].tolist() == [2, 2, 2]
+    assert counts.loc[("both", "largest", "kd", 0.0), cols].tolist() == [1, 1, 0]
+    assert len(counts) == 2 * 3 * (1 + 1 + 1 + 2 + 1 + 1)  # readings x (all, 2 pendulums)
+    ranges = stable_ranges(table).set_index(["verdict", "gain"])
+    assert ranges.loc[("stable", "kd"), ["min_accepted", "max_accepted"]].tolist() == [0, 100]
+    assert ranges.loc[("accepted_upper", "kd"), ["min_accepted", "max_accepted"]].tolist() == [
+        100,
+        100,
+    ]
+    assert ranges.loc[("accepted_both", "kp"), ["grid_min", "grid_max"]].tolist() == [100, 100]
+    assert len(ranges) == 3 * 5
+
+
+def test_screen_grid_is_the_grid_beside_its_verdicts():
+    grid = build_grid(PENDULUMS[:1], kp=[100], ki=[100], kd=[0, 200], k=[600], inv_omega_n=[0.1])
+    table = screen_grid(
+        grid, b=5.0, tau=0.08, derivative_n=np.inf, phase_margin_deg=5.0, gain_margin_db=2.0
+    )
+    expected = screen(gains_from_table(grid, 5.0, 0.08, np.inf))
+    pd.testing.assert_frame_equal(table[list(grid.columns)], grid)
+    pd.testing.assert_frame_equal(table[list(expected.columns)], expected)

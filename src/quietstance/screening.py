@@ -202,26 +202,30 @@ def _screen_batch(gains: LoopGains, omega: np.ndarray, pm_req: float, gm_req: fl
     )
 
 
-def stable_ranges(table: pd.DataFrame, verdict: str, gain_columns: list[str]) -> pd.DataFrame:
-    """For each gain column, the smallest and largest value among accepted rows."""
-    accepted = table[table[verdict]]
+def stable_ranges(table: pd.DataFrame, readings=GAIN_READINGS) -> pd.DataFrame:
+    """For ``stable`` and each reading's ``accepted_<reading>`` verdict, and each gain
+    column of the grid, the smallest and largest value among the rows with that verdict
+    (NaN if none) beside the grid's range."""
     rows = []
-    for col in gain_columns:
-        values = accepted[col]
-        rows.append(
-            {
-                "verdict": verdict,
-                "gain": col,
-                "min_accepted": float(values.min()) if len(values) else np.nan,
-                "max_accepted": float(values.max()) if len(values) else np.nan,
-                "grid_min": float(table[col].min()),
-                "grid_max": float(table[col].max()),
-            }
-        )
+    for verdict in ["stable", *(f"accepted_{r}" for r in readings)]:
+        accepted = table[table[verdict]]
+        for col in GAIN_COLUMNS:
+            values = accepted[col]
+            rows.append(
+                {
+                    "verdict": verdict,
+                    "gain": col,
+                    "min_accepted": float(values.min()) if len(values) else np.nan,
+                    "max_accepted": float(values.max()) if len(values) else np.nan,
+                    "grid_min": float(table[col].min()),
+                    "grid_max": float(table[col].max()),
+                }
+            )
     return pd.DataFrame(rows)
 
 
-GRID_COLUMNS = ["pendulum", "h", "m", "inertia", "kp", "ki", "kd", "k", "inv_omega_n"]
+GAIN_COLUMNS = ["kp", "ki", "kd", "k", "inv_omega_n"]
+GRID_COLUMNS = ["pendulum", "h", "m", "inertia", *GAIN_COLUMNS]
 
 
 def build_grid(
@@ -293,7 +297,7 @@ def screening_counts(table: pd.DataFrame, readings=GAIN_READINGS) -> pd.DataFram
                     "n_accepted": int(sub[verdict].sum()),
                 }
             )
-            for gain in ("kp", "ki", "kd", "k", "inv_omega_n"):
+            for gain in GAIN_COLUMNS:
                 for value, grp in sub.groupby(gain):
                     rows.append(
                         {
@@ -309,4 +313,34 @@ def screening_counts(table: pd.DataFrame, readings=GAIN_READINGS) -> pd.DataFram
     return pd.DataFrame(rows)
 
 
-__all__ += ["GRID_COLUMNS", "build_grid", "gains_from_table", "screening_counts"]
+def screen_grid(
+    grid: pd.DataFrame,
+    *,
+    b: float,
+    tau: float,
+    derivative_n: float,
+    g: float = STANDARD_GRAVITY,
+    phase_margin_deg: float,
+    gain_margin_db: float,
+    omega: np.ndarray | None = None,
+) -> pd.DataFrame:
+    """Masani et al. Appendix 2: the grid (:func:`build_grid`) with every row's
+    :func:`screen` verdict and margins beside it (loop constants as in
+    :func:`quietstance.simulate.loop_constants`)."""
+    verdicts = screen(
+        gains_from_table(grid, b, tau, derivative_n, g=g),
+        phase_margin_deg=phase_margin_deg,
+        gain_margin_db=gain_margin_db,
+        omega=omega,
+    )
+    return pd.concat([grid, verdicts], axis=1)
+
+
+__all__ += [
+    "GAIN_COLUMNS",
+    "GRID_COLUMNS",
+    "build_grid",
+    "gains_from_table",
+    "screen_grid",
+    "screening_counts",
+]

@@ -2,15 +2,12 @@
 
 import time
 
-import pandas as pd
-
 from quietstance.io import setup_logging, write_table
 from quietstance.screening import (
     GAIN_READINGS,
     build_grid,
     frequency_grid,
-    gains_from_table,
-    screen,
+    screen_grid,
     screening_counts,
     stable_ranges,
 )
@@ -18,15 +15,7 @@ from quietstance.simulate import loop_constants
 
 log = setup_logging(snakemake.log[0])
 loop, grid_cfg, scr = snakemake.params.loop, snakemake.params.grid, snakemake.params.screening
-grid = build_grid(
-    loop["pendulums"],
-    grid_cfg["kp"],
-    grid_cfg["ki"],
-    grid_cfg["kd"],
-    grid_cfg["k"],
-    grid_cfg["inv_omega_n"],
-)
-constants = loop_constants(loop)
+grid = build_grid(loop["pendulums"], **grid_cfg)
 omega = frequency_grid(scr["omega_min"], scr["omega_max"], scr["points_per_decade"])
 log.info(
     "screening %d configurations on %d frequencies (%s derivative)",
@@ -35,24 +24,17 @@ log.info(
     loop["derivative"]["form"],
 )
 started = time.perf_counter()
-verdicts = screen(
-    gains_from_table(
-        grid, constants["b"], constants["tau"], constants["derivative_n"], g=constants["g"]
-    ),
+table = screen_grid(
+    grid,
+    **loop_constants(loop),
     phase_margin_deg=scr["phase_margin_deg"],
     gain_margin_db=scr["gain_margin_db"],
     omega=omega,
 )
 log.info("screened in %.1f s", time.perf_counter() - started)
-table = pd.concat([grid, verdicts], axis=1)
-gains = ["kp", "ki", "kd", "k", "inv_omega_n"]
-ranges = pd.concat(
-    [stable_ranges(table, v, gains) for v in ["stable", *(f"accepted_{r}" for r in GAIN_READINGS)]],
-    ignore_index=True,
-)
 write_table(table, snakemake.output.screening)
 write_table(screening_counts(table), snakemake.output.counts)
-write_table(ranges, snakemake.output.ranges)
+write_table(stable_ranges(table), snakemake.output.ranges)
 for reading in GAIN_READINGS:
     log.info(
         "%s reading: %d stable, %d accepted",
