@@ -370,7 +370,7 @@ properties:
               deviation_sd:
                 description: >
                   Relative SDs of each subject's true m, h and shape factor k from the
-                  regressions of Section 2.1.3 (m = 0.971 M, h = 0.520 H, k = 1.32); not from
+                  regressions of Section 2.1.3 (m = 0.971 M, h = 0.520 H, I = 0.347 M H^2, i.e. k = I/(m h^2) = 1.32); not from
                   the paper: 1 %, 2 % and 5 %, the scatter of such regressions in the
                   anthropometric literature. Set to 0 for exact anthropometry.
                 type: object
