@@ -241,7 +241,7 @@ identification:
     discard_s: 1.0
   identifiable_se: 0.1
   variant:
-    elderly: {k: [750.0, 100.0]}
+    elderly: {k: [750.0, 100.0], b: [55.0, 10.0]}
   min_group_size: 3
   references:
     - {kind: stiffness, value: 1.0, source: "m g h: the least total stiffness that stands (Winter et al. 2001)"}

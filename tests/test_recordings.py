@@ -113,6 +113,43 @@ def test_cohort_draws_are_screened_and_deviate_from_the_regressions():
         assert s["true_inertia"] == pytest.approx(est.inertia, rel=1e-12)
 
 
+def test_a_groups_own_passive_damping_is_drawn_last_screened_and_simulated():
+    body = {"laser_height_fraction": 0.59, "deviation_sd": {"m": 0.0, "h": 0.0, "k": 0.0}}
+    own = {**GROUP, "gains": {**GROUP["gains"], "b": [55.0, 10.0]}}
+    plain = draw_cohort({"young": GROUP, "elderly": GROUP}, body, SCREEN, seed=3, b=5.0, tau=0.08)
+    mixed = draw_cohort({"young": GROUP, "elderly": own}, body, SCREEN, seed=3, b=5.0, tau=0.08)
+    young = mixed["group"] == "young"
+    # drawn last: the group without its own B draws exactly as before, and has none
+    pd.testing.assert_frame_equal(
+        mixed.loc[young, plain.columns].reset_index(drop=True),
+        plain.loc[plain["group"] == "young"].reset_index(drop=True),
+    )
+    assert mixed.loc[young, "b"].isna().all() and (mixed.loc[~young, "b"] > 20.0).all()
+    # the screen judged each loop with its own B
+    true_bodies = mixed.rename(columns={"true_m": "m", "true_h": "h", "true_inertia": "inertia"})
+    for _, row in true_bodies[~young].iterrows():
+        gains = gains_from_table(row.to_frame().T, float(row["b"]), 0.08, np.inf)
+        assert screen(gains, phase_margin_deg=5.0, gain_margin_db=2.0)["accepted_upper"].all()
+    # the simulation uses the subject's own B: the same as everyone's B set to it
+    subject = mixed[~young].iloc[0]
+    kwargs = dict(
+        n_trials=1,
+        duration=4.0,
+        transient=1.0,
+        fs=200.0,
+        tau=0.08,
+        noise_taus=[100.0, 100.0, 0.25],
+        sensor_sd=NO_NOISE,
+        seed=1,
+        differentiator=Differentiator(),
+    )
+    with_own = record_subject(subject, b=5.0, **kwargs)[0]
+    as_everyone = record_subject(subject.drop("b"), b=float(subject["b"]), **kwargs)[0]
+    without = record_subject(subject.drop("b"), b=5.0, **kwargs)[0]
+    pd.testing.assert_frame_equal(with_own, as_everyone)
+    assert not np.allclose(with_own["cop_ap"], without["cop_ap"])
+
+
 @pytest.fixture(scope="module")
 def folder(tmp_path_factory):
     path = tmp_path_factory.mktemp("recordings")

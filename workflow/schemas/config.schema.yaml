@@ -1026,15 +1026,16 @@ properties:
         description: >
           The cohort variant with a true group difference: per group, gain
           distributions ([mean, SD]) replacing the experiment's; not from the paper.
-          Default: the elderly's passive stiffness K 25 % higher (750 instead of 600 N
-          m/rad), the direction of Cenciarini et al. 2010 (IEEE Trans Biomed Eng
-          57:267-275: older adults had larger stiffness and damping, also after
-          normalising for body size); the size is ours. Their damping is not raised:
-          with the 80-ms delay a larger Kd lowers the gain margin, and even Kd 5 %
-          higher leaves no stable gains for the smallest elderly subject within the
-          screen's draws (masani2014.simulation.screening); the passive B is one value
-          for everyone. So the variant has a true stiffness difference and no true
-          damping difference, and the test of each shows what a method finds.
+          Default: the elderly stiffer and more damped, the direction of Cenciarini et
+          al. 2010 (IEEE Trans Biomed Eng 57:267-275: older adults had larger stiffness
+          and damping, also after normalising for body size); the sizes are ours. The
+          passive stiffness K is 25 % higher (750 instead of 600 N m/rad) and the
+          group draws its own passive damping B, 55 +- 10 instead of everyone's 5 N m
+          s/rad (B + Kd about 25 % higher; an intrinsic damping of this size is usual in
+          identification models, e.g. 68.8 N m s/rad in Pasma et al. 2017's default
+          values). The neural Kd cannot be the one raised: with the 80-ms delay a larger
+          Kd lowers the gain margin, and even 5 % more leaves no stable gains for the
+          smallest elderly subject within the screen's draws.
         type: object
         additionalProperties:
           type: object
@@ -1045,7 +1046,8 @@ properties:
             kd: {$ref: "#/$defs/mean_sd"}
             k: {$ref: "#/$defs/mean_sd"}
             inv_omega_n: {$ref: "#/$defs/mean_sd"}
-        default: {elderly: {k: [750.0, 100.0]}}
+            b: {$ref: "#/$defs/mean_sd"}
+        default: {elderly: {k: [750.0, 100.0], b: [55.0, 10.0]}}
       min_group_size: {description: "Fewer subjects in a group: no t-test (a note); not from the paper.", type: integer, minimum: 2, default: 3}
       references:
         description: >

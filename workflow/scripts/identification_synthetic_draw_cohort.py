@@ -25,10 +25,15 @@ write_table(default, snakemake.output.default)
 write_table(variant, snakemake.output.variant)
 for group, gains in p.variant.items():
     for gain in gains:
+        before = (
+            default.loc[default["group"] == group, gain].mean()
+            if gain in default
+            else constants[gain]  # b: everyone's passive damping
+        )
         log.info(
             "variant %s %s: mean %.1f (default cohort %.1f)",
             group,
             gain,
             variant.loc[variant["group"] == group, gain].mean(),
-            default.loc[default["group"] == group, gain].mean(),
+            before,
         )

@@ -35,7 +35,8 @@ common = {
     "designs": s["designs"],
 }
 gains = ["k", "kp", "ki", "kd", "inv_omega_n"]
-changed = variant[(variant[gains] != default[gains]).any(axis=1)]
+own_b = variant["b"].notna() if "b" in variant else False  # a group's own passive damping
+changed = variant[(variant[gains] != default[gains]).any(axis=1) | own_b]
 mine = [i for i in range(len(default)) if i % chunks == item - 1]
 mine_variant = [i for i in range(len(changed)) if i % chunks == item - 1]
 started = time.perf_counter()

@@ -32,7 +32,7 @@ def true_values(subject: Mapping[str, Any], b: float) -> dict[str, float]:
     subject : mapping
         A cohort row (``k``, ``kp``, ``ki``, ``kd``).
     b : float
-        The passive damping B of every subject (N m s/rad).
+        The passive damping B (N m s/rad) of a subject without its own ``b``.
 
     Returns
     -------
@@ -46,6 +46,8 @@ def true_values(subject: Mapping[str, Any], b: float) -> dict[str, float]:
     205.0
     """
     k, kp, ki, kd = (float(subject[g]) for g in ("k", "kp", "ki", "kd"))
+    if "b" in subject and pd.notna(subject["b"]):  # a subject's own passive damping
+        b = float(subject["b"])
     return {
         "k_eff": k + kp,
         "b_eff": b + kd,

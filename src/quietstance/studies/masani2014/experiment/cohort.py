@@ -79,7 +79,9 @@ def draw_cohort(
     groups : mapping of str to mapping
         Per group: ``n``, ``n_female``, ``age``, ``height_cm`` and ``weight_kg`` as
         [mean, SD], ``gains`` (``kp``, ``ki``, ``kd``, ``k``, ``inv_omega_n`` as
-        [mean, SD]) and ``noise_sd`` (``n1``, ``n2``, ``n3`` as [median, log-SD]).
+        [mean, SD], and optionally ``b``: the group's own passive damping, then a
+        column of the table) and ``noise_sd`` (``n1``, ``n2``, ``n3`` as [median,
+        log-SD]).
     body_cfg : mapping
         ``deviation_sd`` (``m``, ``h``, ``k``: relative SDs of the true body from the
         regressions) and ``laser_height_fraction`` (laser height / body height).
@@ -89,7 +91,8 @@ def draw_cohort(
     seed : int
         Root seed.
     b, tau : float
-        Passive damping (N m s/rad) and neural delay (s) of every subject's loop.
+        Passive damping (N m s/rad; unless a group draws its own) and neural delay (s)
+        of every subject's loop.
     g : float, default 9.81
         Gravitational acceleration (m/s^2).
     derivative_n : float, default inf
@@ -159,13 +162,16 @@ def draw_cohort(
                     for name in ("kp", "ki", "kd", "k")
                 }
                 inv_wn = float(np.clip(rng.normal(*cfg["gains"]["inv_omega_n"]), 0.05, 0.3))
+                if "b" in cfg["gains"]:  # a group's own passive damping (drawn last, so
+                    # that groups without one draw exactly as before)
+                    gains["b"] = max(0.0, rng.normal(*cfg["gains"]["b"]))
                 verdict = screen(
                     LoopGains(
                         kp=[gains["kp"]],
                         ki=[gains["ki"]],
                         kd=[gains["kd"]],
                         k=[gains["k"]],
-                        b=float(b),
+                        b=float(gains.get("b", b)),
                         tau=float(tau),
                         inv_omega_n=[inv_wn],
                         mgh=[m_true * g * h_true],
@@ -246,7 +252,8 @@ def record_subject(
     fs : float
         Sampling rate (Hz); 1/fs is also the simulation step.
     b, tau : float
-        Passive damping (N m s/rad) and neural delay (s), as in :func:`draw_cohort`.
+        Passive damping (N m s/rad; the subject's own ``b`` when it has one) and neural
+        delay (s), as in :func:`draw_cohort`.
     noise_taus : sequence of float, length 3
         Time constants of n1, n2, n3 (s).
     sensor_sd : mapping
@@ -282,6 +289,9 @@ def record_subject(
     dt = 1.0 / fs
     n = int(n_trials)
     one = lambda v: np.full(n, float(v))  # noqa: E731
+    own_b = subject.get("b")  # a subject's own passive damping, where its group draws one
+    if own_b is not None and np.isfinite(own_b):
+        b = float(own_b)
     systems = BatchSystems(
         h=one(subject["true_h"]),
         m=one(subject["true_m"]),
