@@ -14,14 +14,17 @@ from statsmodels.sandbox.regression.gmm import IV2SLS
 from quietstance.identification import cr_estimate
 from quietstance.identification.controller import (
     GAINS,
-    controller_information,
     fit_delayed_pid,
     nms_filter,
     pid_nms_regressors,
 )
 from quietstance.identification.delay_free import delay_free_gains, fit_delay_free
+from quietstance.identification.information import controller_information
+from quietstance.identification.noise_grid import fit_delay_free_grid, fit_delayed_pid_grid
 from quietstance.models.double_pendulum import semi_implicit_from_continuous
-from quietstance.simulation.kernel import _nms_filter
+from quietstance.posturography import Differentiator
+from quietstance.simulation.batch import BatchSystems, simulate_batch
+from quietstance.simulation.kernel import QUANTITIES, _nms_filter
 from quietstance.studies.identification.synthetic import simulate_subject
 from quietstance.studies.identification.tables import group_comparison
 from quietstance.studies.identification.truth import true_values
@@ -91,14 +94,14 @@ def test_ols_and_iv_equal_statsmodels_on_the_same_design():
     rng = np.random.default_rng(0)
     thetas, torques = _white_trials(3, 40.0)
     thetas = [th + 2e-5 * rng.standard_normal(th.size) for th in thetas]
-    start = int(1.0 * FS) + 8 + 2
+    start = int(1.0 * FS) + 8 + 3
     x, y = _stacked_design(thetas, torques, start)
     ols = fit_delayed_pid(thetas, torques, FS, TAU, 0.1, method="ols", discard_s=1.0)
     ref = sm.OLS(y, x).fit()
     np.testing.assert_allclose([ols.gains[g] for g in GAINS], ref.params[:5], rtol=1e-7)
     np.testing.assert_allclose(ols.cov, ref.cov_params()[:5, :5], rtol=1e-6)
-    # the instruments: theta lagged 2..8 samples, torque lagged 1, 2, 3, 5; trial dummies
-    lags = list(range(2, 9))
+    # the instruments: theta lagged 3..8 samples, torque lagged 1, 2, 3, 5; trial dummies
+    lags = list(range(3, 9))
     zs = []
     for t, (th, tq) in enumerate(zip(thetas, torques, strict=True)):
         z = [np.concatenate([np.full(lag, th[0]), th[:-lag]]) for lag in lags]
@@ -110,7 +113,7 @@ def test_ols_and_iv_equal_statsmodels_on_the_same_design():
         thetas, torques, FS, TAU, 0.1, method="iv", discard_s=1.0, torque_lags=[1, 2, 3, 5]
     )
     ref_iv = IV2SLS(y, x, np.vstack(zs)).fit()
-    # the lean at lags 2..8 is nearly collinear (cond(Z'Z) ~ 1e10): agreement to 1e-4
+    # the lean at lags 3..8 is nearly collinear (cond(Z'Z) ~ 1e10): agreement to 1e-4
     np.testing.assert_allclose([iv.gains[g] for g in GAINS], ref_iv.params[:5], rtol=1e-4)
 
 
@@ -183,6 +186,90 @@ def test_noise_free_long_records_recover_the_gains_as_far_as_sway_can_tell_them_
     assert np.all(np.abs(z) < 4.0), dict(zip(GAINS, np.round(z, 2), strict=True))
 
 
+def test_with_a_noise_free_torque_every_gain_is_recovered_within_2_percent():
+    """Masani's loop simulated by the project's exact-discretisation kernel, driven by a
+    white disturbance that acts on the body but is not in the measured torque (the
+    torque is the controller's alone), no sensor noise, 600 s at 100 Hz: model 2 recovers
+    all five gains within 2 %. The remaining error is the regressors' discretisation
+    against the kernel's (the rate's second-order backward difference; a first-order one
+    is off by 45 % in B and 34 % in Kp here)."""
+    dt, transient, duration = 1.0 / FS, 20.0, 600.0
+    n_steps = int(round((duration + transient) / dt))
+    one = lambda v: np.full(1, float(v))  # noqa: E731
+    systems = BatchSystems(
+        h=one(SUBJECT["true_h"]),
+        m=one(SUBJECT["true_m"]),
+        inertia=one(SUBJECT["true_inertia"]),
+        kp=one(SUBJECT["kp"]),
+        ki=one(SUBJECT["ki"]),
+        kd=one(SUBJECT["kd"]),
+        k=one(SUBJECT["k"]),
+        b=one(LOOP["b"]),
+        tau=one(TAU),
+        inv_omega_n=one(SUBJECT["inv_omega_n"]),
+        derivative_n=one(np.inf),
+        g=9.81,
+    )
+    unit = np.zeros((n_steps + 1, 3))
+    unit[:, 2] = np.random.default_rng(3).standard_normal(n_steps + 1)  # n3 only
+    result = simulate_batch(
+        systems,
+        noise_values=[unit],
+        dt=dt,
+        duration=duration,
+        transient=transient,
+        differentiator=Differentiator(cutoff_hz=10.0),
+        example_systems=[0],
+        example_window=duration,
+    )
+    series, q = result.examples[0], list(QUANTITIES)
+    theta = series[q.index("com")][2] / SUBJECT["true_h"]
+    torque = series[q.index("cop")][2] * SUBJECT["true_m"] * 9.81
+    first = int(round(transient / dt)) + 1  # row 0 of the noise is step -1
+    controller = torque - unit[first : first + theta.size, 2]  # the torque without n3
+    fit = fit_delayed_pid([theta], [controller], FS, TAU, SUBJECT["inv_omega_n"])
+    truth = true_values(SUBJECT, LOOP["b"])
+    errors = {g: fit.gains[g] / truth[g] - 1.0 for g in GAINS}
+    assert all(abs(e) < 0.02 for e in errors.values()), errors
+    # and the measured torque, n3 included, is what the residual was: its SD is 1 N m
+    with_noise = fit_delayed_pid([theta], [torque], FS, TAU, SUBJECT["inv_omega_n"])
+    assert with_noise.residual_sd == pytest.approx(1.0, rel=0.02)
+
+
+def test_the_noise_grid_fits_equal_fitting_each_cells_signals():
+    """Superposition: one pass over the noise-free signals and unit noises gives, in
+    every cell, what fitting that cell's noisy signals gives (both models, both
+    estimators)."""
+    thetas, torques = _white_trials(2, 60.0, seed=4)
+    rng = np.random.default_rng(5)
+    z_l = [rng.standard_normal(t.size) for t in thetas]
+    z_c = [rng.standard_normal(t.size) for t in thetas]
+    cells = [(0.0, 0.0), (1e-4, 0.0), (0.0, 2.0), (3e-5, 0.5)]  # lean rad, torque N m
+    lean = [np.stack([t, z]) for t, z in zip(thetas, z_l, strict=True)]
+    torque = [np.stack([t, z]) for t, z in zip(torques, z_c, strict=True)]
+    weights = [([1.0, sl], [1.0, sc]) for sl, sc in cells]
+    model2 = fit_delayed_pid_grid(lean, torque, weights, FS, TAU, 0.1, method="both")
+    model1 = fit_delay_free_grid(lean, [w for w, _ in weights], FS, 520.0, 58.0, method="both")
+    for (sl, sc), fits2, fits1 in zip(cells, model2, model1, strict=True):
+        th = [t + sl * z for t, z in zip(thetas, z_l, strict=True)]
+        tq = [t + sc * z for t, z in zip(torques, z_c, strict=True)]
+        direct = fit_delayed_pid(th, tq, FS, TAU, 0.1, method="both")
+        for how in ("ols", "iv"):
+            got = np.array([fits2[how].gains[g] for g in GAINS])
+            ref = np.array([direct[how].gains[g] for g in GAINS])
+            se = np.sqrt(np.diag(direct[how].cov))
+            # to rounding: IV's Z'Z is ill-conditioned (lags of a smooth lean, cond
+            # ~1e10), so compare in units of the estimate's own standard error
+            tol = 1e-7 if how == "ols" else 1e-3
+            assert np.all(np.abs(got - ref) < tol * se), (how, (got - ref) / se)
+            np.testing.assert_allclose(fits2[how].cov, direct[how].cov, rtol=1e-4)
+        for how in ("ols", "cr"):
+            ref = fit_delay_free(th, FS, 520.0, 58.0, method=how)
+            np.testing.assert_allclose(fits1[how], ref, rtol=1e-9)
+    with pytest.raises(ValueError, match="cell 0: give 2 finite lean"):
+        fit_delayed_pid_grid(lean, torque, [([1.0], [1.0, 0.0])], FS, TAU, 0.1)
+
+
 def test_the_cramer_rao_bound_equals_the_spread_ols_reports():
     """For white torque noise OLS is efficient: its own standard errors equal the
     frequency-domain bound of controller_information (within 20 %), for every gain."""
@@ -205,7 +292,9 @@ def test_bad_inputs_are_refused_naming_what_is_wrong():
     with pytest.raises(ValueError, match="whole number"):
         pid_nms_regressors(theta, 100.0, 0.085, 0.1)
     with pytest.raises(ValueError, match="theta instrument lags"):
-        fit_delayed_pid([theta], [theta], 100.0, 0.08, 0.1, method="iv", theta_lags=[2, 9])
+        fit_delayed_pid([theta], [theta], 100.0, 0.08, 0.1, method="iv", theta_lags=[3, 9])
+    with pytest.raises(ValueError, match="theta lag"):  # its noise is in the rate
+        fit_delayed_pid([theta], [theta], 100.0, 0.08, 0.1, method="iv", theta_lags=[2])
     with pytest.raises(ValueError, match="method"):
         fit_delayed_pid([theta], [theta], 100.0, 0.08, 0.1, method="lasso")
     with pytest.raises(ValueError, match="no sway"):

@@ -136,7 +136,9 @@ Identification (:mod:`quietstance.identification`)
    identification.controller.fit_delayed_pid         -- model 2 by OLS or instruments
    identification.controller.ControllerFit           -- model 2 estimate
    identification.controller.scan_inv_omega_n        -- 1/wn by fit
-   identification.controller.controller_information  -- Cramer-Rao information per second
+   identification.information.controller_information -- Cramer-Rao information per second
+   identification.noise_grid.fit_delayed_pid_grid    -- model 2 over a sensor-noise grid
+   identification.noise_grid.fit_delay_free_grid     -- model 1 over a sensor-noise grid
    identification.scalar.scalar_autocorrelation      -- scalar R(k)
    identification.scalar.scalar_cr_estimate          -- scalar CR(m)
    identification.scalar.scalar_ols_estimate         -- scalar OLS
@@ -266,6 +268,7 @@ Identification from sway (:mod:`quietstance.studies.identification`)
 
    studies.identification.synthetic.simulate_subject      -- a subject's sway, no sensor noise
    studies.identification.synthetic.identify_trials       -- both models, both estimators
+   studies.identification.synthetic.identify_grid         -- the same over a sensor-noise grid
    studies.identification.synthetic.identify_subject      -- over designs, lengths, sensor noise
    studies.identification.truth.true_values               -- what each quantity should be
    studies.identification.truth.identifiability           -- Cramer-Rao SE of each gain

@@ -1007,7 +1007,7 @@ properties:
               n: {description: "Number of candidates; not from the paper.", type: integer, minimum: 1, maximum: 200, default: 9}
             default: {min: 0.06, max: 0.14, n: 9}
           torque_lags:
-            description: "Instrument lags of the torque (samples, >= 1); the lean's are 2..tau fs (longer ones share sensor noise with the delayed regressors); not from the paper."
+            description: "Instrument lags of the torque (samples, >= 1); the lean's are 3..tau fs (shorter and longer ones share sensor noise with the regressors: the rate's second-order difference spans samples k-2..k, the delayed terms k-tau fs-1 and before); not from the paper."
             type: array
             minItems: 1
             uniqueItems: true

@@ -10,8 +10,11 @@ Tools layer: knows no study.
 - :mod:`.delay_free` -- Lee et al.'s delay-free closed loop of a single inverted
   pendulum, its gains by Eq. (13);
 - :mod:`.controller` -- Masani et al.'s delayed PID with the neuromuscular filter,
-  identified from lean and torque by OLS and lagged instruments, and the Cramer-Rao
-  information of the loop.
+  identified from lean and torque by OLS and lagged instruments;
+- :mod:`.information` -- the Cramer-Rao information of that loop: how far sway can
+  tell its gains apart;
+- :mod:`.noise_grid` -- both models' fits over a grid of sensor noise by
+  superposition, from one pass over the data.
 """
 
 from .linear import (

@@ -1,6 +1,6 @@
 """Identify a single inverted pendulum's balance controller from unperturbed sway.
 
-Tools layer: imports NumPy and SciPy; knows no study. Model 1 is in :mod:`.delay_free`.
+Tools layer: imports NumPy, SciPy and Numba; knows no study. Model 1 is in :mod:`.delay_free`.
 
 Two models of the measured ankle torque T and the body's lean theta (rad), each
 estimated by ordinary least squares (OLS) and by a correlation (instrumental) estimator
@@ -19,14 +19,18 @@ that is unbiased under white sensor noise:
        T[k] = K theta[k] + B theta'[k]
               + NMS(q) q^-n (Kp theta + Ki int theta + Kd theta')[k] + c_trial + v[k]
 
-   with theta' the backward difference, int theta the trapezoidal integral, n = tau fs
+   with theta' the second-order backward difference (3 theta[k] - 4 theta[k-1] +
+   theta[k-2]) / (2 dt): causal, so that torque noise at k is in no regressor, and with
+   an error of order dt^2 (the first-order difference's order-dt error biases the K-Kp
+   and B-Kd splits by tens of % at 100 Hz, a test); int theta the trapezoidal integral,
+   n = tau fs
    the delay in samples and NMS(q) the zero-order-hold discretisation of
    wn^2 / (s + wn)^2 (one-step delay); one intercept per trial absorbs the integral's
    unknown start and each trial's torque offset (:func:`pid_nms_regressors`,
    :func:`fit_delayed_pid`). OLS is consistent when v is white and theta is measured
    without noise; sensor noise on theta biases it (errors in variables). The
-   instrumental estimator uses as instruments theta lagged by 2..n samples (their noise
-   is in no regressor: the direct terms hold the noise of samples k and k-1, the
+   instrumental estimator uses as instruments theta lagged by 3..n samples (their
+   noise is in no regressor: the direct terms hold the noise of samples k-2..k, the
    delayed ones of samples <= k-n-1) and the torque lagged by 1 or more samples (its
    sensor noise enters the left side only), so it is consistent under white sensor
    noise on both, as CR(m) is for model 1. Neither is consistent when v is coloured:
@@ -34,8 +38,14 @@ that is unbiased under white sensor noise:
    relates the same two signals.
 
 How well the five gains can be told apart at all is a property of the loop, not of
-the noise level: :func:`controller_information` is the Fisher information per second
-of sway of model 2 with white v (the Cramer-Rao bound on any unbiased estimator).
+the noise level: :func:`.information.controller_information` is the Fisher information
+per second of sway of model 2 with white v (the Cramer-Rao bound on any unbiased
+estimator).
+
+Sensor noise adds to the signals, and the regressors and instruments are linear in
+them, so the fits' second moments are quadratic forms in the noise levels:
+:func:`.noise_grid.fit_delayed_pid_grid` fits every cell of a sensor-noise grid from one pass over
+the noise-free signals and unit noises.
 """
 
 from __future__ import annotations
@@ -45,15 +55,15 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 from numpy.typing import ArrayLike, NDArray
-from scipy.signal import cont2discrete, lfilter
+from scipy.signal import cont2discrete
 
 from .._checks import integer, real
 
 __all__ = [
     "GAINS",
     "ControllerFit",
-    "controller_information",
     "fit_delayed_pid",
     "nms_filter",
     "pid_nms_regressors",
@@ -134,9 +144,10 @@ def pid_nms_regressors(theta: ArrayLike, fs: float, tau: float, inv_omega_n: flo
     Returns
     -------
     ndarray, shape (n, 5)
-        Columns theta, theta' (backward difference, 0 at the first sample),
-        NMS q^-n theta, NMS q^-n int theta and NMS q^-n theta'. The first
-        ``tau fs + 1`` samples and the filter's start-up are not valid: discard them.
+        Columns theta, theta' (second-order backward difference; 0 at the first
+        sample, first-order at the second), NMS q^-n theta, NMS q^-n int theta and NMS
+        q^-n theta'. The first ``tau fs + 2`` samples and the filter's start-up are not
+        valid: discard them.
 
     Examples
     --------
@@ -147,16 +158,49 @@ def pid_nms_regressors(theta: ArrayLike, fs: float, tau: float, inv_omega_n: flo
     th = np.asarray(theta, dtype=float)
     if th.ndim != 1 or th.size < 3 or not np.isfinite(th).all():
         raise ValueError(f"theta must be a finite 1-D series of >= 3 samples; got shape {th.shape}")
-    n = _delay_steps(tau, fs)
-    dt = 1.0 / fs
-    rate = np.concatenate([[0.0], np.diff(th)]) / dt
-    integral = np.concatenate([[0.0], np.cumsum(0.5 * (th[1:] + th[:-1]))]) * dt
-    b, a = nms_filter(inv_omega_n, fs)
+    b, a = _nms_filter(
+        real("inv_omega_n", inv_omega_n, minimum=0, strict=True),
+        real("fs", fs, minimum=0, strict=True),
+    )
+    return _regressors(
+        np.ascontiguousarray(th),
+        _delay_steps(tau, fs),
+        1.0 / fs,
+        *b,
+        a[1],
+        a[2],
+        np.empty((th.size, 5)),
+    )
 
-    def delayed(x: FloatArray) -> FloatArray:
-        return lfilter(b, a, np.concatenate([np.full(n, x[0]), x[:-n]]))
 
-    return np.column_stack([th, rate, delayed(th), delayed(integral), delayed(rate)])
+@njit(cache=True)
+def _regressors(th, n, dt, b0, b1, b2, a1, a2, out):
+    """Compute :func:`pid_nms_regressors` in one pass, into ``out``.
+
+    The delayed filters are scipy.signal.lfilter's direct form II transposed: the same
+    operations in the same order, so the same bits.
+    """
+    m = th.size
+    out[0, 0], out[0, 1] = th[0], 0.0
+    out[1, 0], out[1, 1] = th[1], (th[1] - th[0]) / dt
+    for k in range(2, m):
+        out[k, 0] = th[k]
+        out[k, 1] = (3.0 * th[k] - 4.0 * th[k - 1] + th[k - 2]) / (2.0 * dt)
+    integral = np.empty(m)
+    integral[0], acc = 0.0, 0.0
+    for k in range(1, m):  # the trapezoid's running sum, then times dt (as np.cumsum)
+        acc += 0.5 * (th[k] + th[k - 1])
+        integral[k] = acc * dt
+    s = np.zeros((3, 2))  # the three filters' states
+    for k in range(m):
+        j = k - n if k >= n else 0  # the delay; before it, the first sample
+        for c in range(3):
+            x = th[j] if c == 0 else (integral[j] if c == 1 else out[j, 1])
+            y = s[c, 0] + x * b0
+            s[c, 0] = s[c, 1] + x * b1 - y * a1
+            s[c, 1] = x * b2 - y * a2
+            out[k, 2 + c] = y
+    return out
 
 
 @dataclass(frozen=True)
@@ -201,6 +245,124 @@ def _lagged(x: FloatArray, lag: int) -> FloatArray:
     return np.concatenate([np.full(lag, x[0]), x[:-lag]]) if lag else x
 
 
+def _layout(
+    fs: float,
+    tau: float,
+    discard_s: float,
+    theta_lags: Sequence[int] | None,
+    torque_lags: Sequence[int],
+) -> tuple[int, list[int], list[int]]:
+    """Check the instrument lags; return the first sample used and the lags."""
+    n_delay = _delay_steps(tau, fs)
+    lags_th = [
+        integer("theta lag", lag, minimum=3)
+        for lag in (range(3, n_delay + 1) if theta_lags is None else theta_lags)
+    ]
+    lags_tq = [integer("torque lag", lag, minimum=1) for lag in torque_lags]
+    if any(lag > n_delay for lag in lags_th):
+        raise ValueError(
+            f"theta instrument lags must lie in 3..{n_delay} (tau fs): a shorter or longer "
+            "lag shares its sensor noise with the regressors"
+        )
+    start = (
+        int(round(real("discard_s", discard_s, minimum=0) * fs)) + n_delay + 3
+    )  # the delayed second-order rate
+    return max(start, max([*lags_th, *lags_tq, 0]) + 1), lags_th, lags_tq
+
+
+def _gram(
+    theta_parts: Sequence[FloatArray],
+    torque_parts: Sequence[FloatArray],
+    fs: float,
+    tau: float,
+    inv_omega_n: float,
+    start: int,
+    lags: tuple[list[int], list[int]] | None,
+) -> tuple[FloatArray, int, tuple[int, int]]:
+    """Sum over trials of the centred Gram matrix of [X(theta_p), T_q, Z(theta_p), Z(T_q)].
+
+    One intercept per trial, by demeaning each trial (Frisch-Waugh): the sums are those
+    of the stacked design with per-trial dummies, without building it. ``lags`` None:
+    no instrument columns.
+    """
+    gram, n_used, shape = None, 0, None
+    for t, (th, tq) in enumerate(zip(theta_parts, torque_parts, strict=True)):
+        if th.ndim != 2 or tq.ndim != 2 or th.shape[1] != tq.shape[1]:
+            raise ValueError(f"trial {t}: theta and torque differ in length")
+        if shape is not None and (len(th), len(tq)) != shape:
+            raise ValueError(f"trial {t} has {(len(th), len(tq))} parts; trial 0 {shape}")
+        shape = (len(th), len(tq))
+        if th.shape[1] <= start + 10:
+            raise ValueError(
+                f"trial {t} has {th.shape[1]} samples; it needs more than {start + 10}"
+            )
+        if not np.isfinite(tq).all():
+            raise ValueError(f"trial {t}: the torque is not finite")
+        cols = [pid_nms_regressors(x, fs, tau, inv_omega_n) for x in th] + [tq.T]
+        if lags is not None:
+            cols += [np.stack([_lagged(x, lag) for lag in lags[0]], axis=1) for x in th]
+            cols += [np.stack([_lagged(y, lag) for lag in lags[1]], axis=1) for y in tq]
+        w = np.concatenate(cols, axis=1)[start:]
+        w -= np.ones(len(w)) @ w / len(w)  # the trial's means (a BLAS product: fast)
+        gram = w.T @ w if gram is None else gram + w.T @ w
+        n_used += len(w)
+    if gram is None:
+        raise ValueError("give one torque series per lean series, at least one trial")
+    return gram, n_used, shape
+
+
+def _fit_cell(
+    gram: FloatArray,
+    weights: tuple[FloatArray, FloatArray],
+    n_lags: tuple[int, int],
+    n_used: int,
+    n_trials: int,
+    methods: tuple[str, ...],
+    inv_omega_n: float,
+) -> dict[str, ControllerFit]:
+    """Solve OLS and/or IV from the Gram matrix of parts, for one cell's weights."""
+    (a, b), k = weights, len(GAINS)
+    p, q = len(a), len(b)
+    sx = np.zeros((len(gram), k))
+    sx[: k * p] = np.kron(a[:, None], np.eye(k))
+    sy = np.zeros(len(gram))
+    sy[k * p : k * p + q] = b
+    xtx, xty, yty = sx.T @ gram @ sx, sx.T @ gram @ sy, float(sy @ gram @ sy)
+    fits = {}
+    for m in methods:
+        if m == "ols":
+            normal, rhs = xtx, xty
+        else:
+            sz = np.zeros((len(gram), sum(n_lags)))
+            row = k * p + q
+            sz[row : row + n_lags[0] * p, : n_lags[0]] = np.kron(a[:, None], np.eye(n_lags[0]))
+            row += n_lags[0] * p
+            sz[row : row + n_lags[1] * q, n_lags[0] :] = np.kron(b[:, None], np.eye(n_lags[1]))
+            ztz, ztx, zty = sz.T @ gram @ sz, sz.T @ gram @ sx, sz.T @ gram @ sy
+            proj = np.linalg.lstsq(ztz, ztx, rcond=None)[0]  # (Z'Z)^-1 Z'X
+            normal, rhs = ztx.T @ proj, proj.T @ zty
+        if np.linalg.cond(normal) > 1e14:
+            raise ValueError("the design is singular: no sway to identify the controller from")
+        beta = np.linalg.solve(normal, rhs)
+        rss = max(yty - 2.0 * float(beta @ xty) + float(beta @ xtx @ beta), 0.0)
+        sigma2 = rss / max(n_used - k - n_trials, 1)
+        fits[m] = ControllerFit(
+            gains={g: float(beta[i]) for i, g in enumerate(GAINS)},
+            cov=sigma2 * np.linalg.inv(normal),
+            residual_sd=float(np.sqrt(sigma2)),
+            n=int(n_used),
+            inv_omega_n=float(inv_omega_n),
+        )
+    return fits
+
+
+def _methods(method: str) -> tuple[str, ...]:
+    methods = ("ols", "iv") if method == "both" else (method,)
+    if any(m not in ("ols", "iv") for m in methods):
+        raise ValueError(f"method must be 'ols', 'iv' or 'both'; got {method!r}")
+    return methods
+
+
 def fit_delayed_pid(
     thetas: Sequence[ArrayLike],
     torques: Sequence[ArrayLike],
@@ -231,7 +393,7 @@ def fit_delayed_pid(
     discard_s : float, default 1
         Start of each trial left out (s), beyond the delay and the longest lag.
     theta_lags : sequence of int, optional
-        Instrument lags of theta (samples), each in 2..tau fs; default all of them.
+        Instrument lags of theta (samples), each in 3..tau fs; default all of them.
     torque_lags : sequence of int, default (1, 2, 3, 5, 8, 13)
         Instrument lags of the torque (samples), each >= 1.
 
@@ -257,72 +419,24 @@ def fit_delayed_pid(
     >>> [round(fit.gains[g]) for g in ("k", "kp", "kd")]
     [600, 100, 200]
     """
-    methods = ("ols", "iv") if method == "both" else (method,)
-    if any(m not in ("ols", "iv") for m in methods):
-        raise ValueError(f"method must be 'ols', 'iv' or 'both'; got {method!r}")
-    n_delay = _delay_steps(tau, fs)
-    if theta_lags is None:
-        theta_lags = range(2, n_delay + 1)
-    theta_lags = [integer("theta lag", lag, minimum=2) for lag in theta_lags]
-    torque_lags = [integer("torque lag", lag, minimum=1) for lag in torque_lags]
-    if any(lag > n_delay for lag in theta_lags):
-        raise ValueError(
-            f"theta instrument lags must lie in 2..{n_delay} (tau fs): a longer lag shares "
-            "its sensor noise with the delayed regressors"
-        )
+    methods = _methods(method)
+    start, lags_th, lags_tq = _layout(fs, tau, discard_s, theta_lags, torque_lags)
     if len(thetas) != len(torques) or not thetas:
         raise ValueError("give one torque series per lean series, at least one trial")
-    start = int(round(real("discard_s", discard_s, minimum=0) * fs)) + n_delay + 2
-    start = max(start, max([*theta_lags, *torque_lags, 0]) + 1)
-    # one intercept per trial, by demeaning each trial (Frisch-Waugh): the sums below
-    # are those of the stacked design with per-trial dummies, without building it
-    k = len(GAINS)
-    xtx, xty, yty, n_used = np.zeros((k, k)), np.zeros(k), 0.0, 0
-    n_z = len(theta_lags) + len(torque_lags)
-    ztz, ztx, zty = np.zeros((n_z, n_z)), np.zeros((n_z, k)), np.zeros(n_z)
-    for t, (theta, torque) in enumerate(zip(thetas, torques, strict=True)):
-        th = np.asarray(theta, dtype=float)
-        tq = np.asarray(torque, dtype=float)
-        if th.shape != tq.shape:
-            raise ValueError(f"trial {t}: theta and torque differ in length")
-        if th.size <= start + 10:
-            raise ValueError(f"trial {t} has {th.size} samples; it needs more than {start + 10}")
-        if not np.isfinite(tq).all():
-            raise ValueError(f"trial {t}: the torque is not finite")
-        x = pid_nms_regressors(th, fs, tau, inv_omega_n)[start:]
-        x = x - x.mean(axis=0)
-        y = tq[start:] - tq[start:].mean()
-        xtx += x.T @ x
-        xty += x.T @ y
-        yty += float(y @ y)
-        n_used += y.size
-        if "iv" in methods:
-            z = np.column_stack(
-                [_lagged(th, lag) for lag in theta_lags] + [_lagged(tq, lag) for lag in torque_lags]
-            )[start:]
-            z = z - z.mean(axis=0)
-            ztz += z.T @ z
-            ztx += z.T @ x
-            zty += z.T @ y
-    fits = {}
-    for m in methods:
-        if m == "ols":
-            normal, rhs = xtx, xty
-        else:
-            proj = np.linalg.lstsq(ztz, ztx, rcond=None)[0]  # (Z'Z)^-1 Z'X
-            normal, rhs = ztx.T @ proj, proj.T @ zty
-        if np.linalg.cond(normal) > 1e14:
-            raise ValueError("the design is singular: no sway to identify the controller from")
-        beta = np.linalg.solve(normal, rhs)
-        rss = max(yty - 2.0 * float(beta @ xty) + float(beta @ xtx @ beta), 0.0)
-        sigma2 = rss / max(n_used - k - len(thetas), 1)
-        fits[m] = ControllerFit(
-            gains={g: float(beta[i]) for i, g in enumerate(GAINS)},
-            cov=sigma2 * np.linalg.inv(normal),
-            residual_sd=float(np.sqrt(sigma2)),
-            n=int(n_used),
-            inv_omega_n=float(inv_omega_n),
-        )
+    as_part = [np.asarray(x, dtype=float).reshape(1, -1) for x in (*thetas, *torques)]
+    gram, n_used, _ = _gram(
+        as_part[: len(thetas)],
+        as_part[len(thetas) :],
+        fs,
+        tau,
+        inv_omega_n,
+        start,
+        (lags_th, lags_tq) if "iv" in methods else None,
+    )
+    one = (np.ones(1), np.ones(1))
+    fits = _fit_cell(
+        gram, one, (len(lags_th), len(lags_tq)), n_used, len(thetas), methods, inv_omega_n
+    )
     return fits if method == "both" else fits[method]
 
 
@@ -368,58 +482,3 @@ def scan_inv_omega_n(
         ]
     )
     return float(grid[int(np.argmin(sds))]), sds
-
-
-def controller_information(
-    gains: dict[str, float],
-    *,
-    mgh: float,
-    inertia: float,
-    tau: float,
-    inv_omega_n: float,
-    omega: ArrayLike | None = None,
-) -> FloatArray:
-    """Return the Fisher information per second of sway of model 2's five gains.
-
-    With white torque noise v of any level, the loop I theta'' = m g h theta - C(s)
-    theta - v, C(s) = K + B s + NMS(s) e^{-s tau} (Kp + Ki/s + Kd s), gives
-    (Whittle's formula; the noise level cancels)::
-
-        F_ij = (1/pi) int_0^inf Re[g_i(jw) conj(g_j(jw))] / |I (jw)^2 - mgh + C(jw)|^2 dw
-
-    with g = dC/d(K, B, Kp, Ki, Kd) = (1, s, N e^{-s tau}, N e^{-s tau}/s,
-    N e^{-s tau} s). F^-1 / T is the Cramer-Rao bound on the covariance of any unbiased
-    estimate from T seconds of sway; for white v, OLS attains it.
-
-    Parameters
-    ----------
-    gains : dict
-        K, B, Kp, Ki, Kd (:data:`GAINS`).
-    mgh, inertia : float
-        The plant's m g h (N m/rad) and I (kg m^2).
-    tau, inv_omega_n : float
-        Delay and 1/wn (s).
-    omega : array_like, optional
-        Integration grid (rad/s); default 20,000 log-spaced points over 1e-4 .. 1e3.
-
-    Returns
-    -------
-    ndarray, shape (5, 5)
-        Information per second (in the gains' units^-2 s^-1).
-
-    Examples
-    --------
-    >>> g = {"k": 600.0, "b": 5.0, "kp": 100.0, "ki": 100.0, "kd": 200.0}
-    >>> f = controller_information(g, mgh=500.0, inertia=55.0, tau=0.08, inv_omega_n=0.1)
-    >>> bool(np.all(np.linalg.eigvalsh(f) > 0))
-    True
-    """
-    w = np.geomspace(1e-4, 1e3, 20_000) if omega is None else np.asarray(omega, dtype=float)
-    s = 1j * w
-    wn = 1.0 / inv_omega_n
-    nd = wn * wn / (s + wn) ** 2 * np.exp(-s * tau)
-    g = np.stack([np.ones_like(s), s, nd, nd / s, nd * s])
-    c = gains["k"] + gains["b"] * s + nd * (gains["kp"] + gains["ki"] / s + gains["kd"] * s)
-    weight = 1.0 / np.abs(inertia * s * s - mgh + c) ** 2
-    integrand = np.real(g[:, None, :] * np.conj(g[None, :, :])) * weight
-    return np.trapezoid(integrand, w, axis=-1) / np.pi

@@ -134,9 +134,13 @@ class LoopGains:
         >>> g.arrays()["tau"]
         array([0.1, 0.1])
         """
-        raw = {f.name: np.asarray(getattr(self, f.name), dtype=float) for f in fields(self)}
-        shape = np.broadcast_shapes(*(v.shape for v in raw.values()))
-        return {k: np.broadcast_to(v, shape) for k, v in raw.items()}
+        cached = self.__dict__.get("_arrays")  # the fields are frozen: broadcast once
+        if cached is None:
+            raw = {f.name: np.array(getattr(self, f.name), dtype=float) for f in fields(self)}
+            shape = np.broadcast_shapes(*(v.shape for v in raw.values()))
+            cached = {k: np.broadcast_to(v, shape) for k, v in raw.items()}
+            object.__setattr__(self, "_arrays", cached)
+        return dict(cached)  # read-only views; a new dict, so callers cannot alter the cache
 
     def take(self, idx: Any) -> LoopGains:
         """Return the configurations at ``idx``, an index into :attr:`shape`.

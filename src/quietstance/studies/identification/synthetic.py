@@ -33,15 +33,22 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from ...identification.controller import GAINS, fit_delayed_pid, scan_inv_omega_n
-from ...identification.delay_free import fit_delay_free
+from ...identification.controller import GAINS, scan_inv_omega_n
+from ...identification.noise_grid import fit_delay_free_grid, fit_delayed_pid_grid
 from ...models.body import STANDARD_GRAVITY, anthropometry
 from ...posturography import Differentiator
 from ...rng import make_rng
 from ..masani2014.experiment.cohort import record_subject
 from .truth import true_values
 
-__all__ = ["DESIGNS", "QUANTITIES", "identify_subject", "identify_trials", "simulate_subject"]
+__all__ = [
+    "DESIGNS",
+    "QUANTITIES",
+    "identify_grid",
+    "identify_subject",
+    "identify_trials",
+    "simulate_subject",
+]
 
 DESIGNS = ("white", "cohort")
 """The process-noise designs (module doc)."""
@@ -179,25 +186,84 @@ def identify_trials(
     >>> sorted({(r["method"], r["estimator"]) for r in rows})
     [(1, 'CR'), (1, 'OLS'), (2, 'CR'), (2, 'OLS')]
     """
-    rows: list[dict[str, Any]] = []
-    for estimator, how in (("OLS", "ols"), ("CR", "cr")):
-        k_eff, b_eff = fit_delay_free(
-            thetas,
-            fs,
-            mgh,
-            inertia,
-            method=how,
-            m=int(method1["m"]),
-            first_lag=int(method1["first_lag"]),
-            discard_s=float(method2["discard_s"]),
-        )
-        rows += [
-            {"method": 1, "estimator": estimator, "quantity": "k_eff", "estimate": k_eff},
-            {"method": 1, "estimator": estimator, "quantity": "b_eff", "estimate": b_eff},
-        ]
-    fits = fit_delayed_pid(
-        thetas,
-        torques,
+    one = (
+        [[np.asarray(t, dtype=float)] for t in thetas],
+        [[np.asarray(t, dtype=float)] for t in torques],
+    )
+    return identify_grid(
+        *one,
+        [([1.0], [1.0])],
+        fs=fs,
+        tau=tau,
+        inv_omega_n=inv_omega_n,
+        mgh=mgh,
+        inertia=inertia,
+        method1=method1,
+        method2=method2,
+    )[0]
+
+
+def identify_grid(
+    lean_parts: Sequence[Sequence[np.ndarray]],
+    torque_parts: Sequence[Sequence[np.ndarray]],
+    cells: Sequence[tuple[Sequence[float], Sequence[float]]],
+    *,
+    fs: float,
+    tau: float,
+    inv_omega_n: float,
+    mgh: float,
+    inertia: float,
+    method1: Mapping[str, Any],
+    method2: Mapping[str, Any],
+) -> list[list[dict[str, Any]]]:
+    """Identify both models by both estimators in every cell of a sensor-noise grid.
+
+    Cell c's lean and torque are weighted sums of the parts (e.g. the noise-free signal
+    and a unit noise): the fits come from one pass over the parts
+    (:mod:`quietstance.identification.noise_grid`).
+
+    Parameters
+    ----------
+    lean_parts, torque_parts : sequence of sequence of ndarray
+        Per trial: the lean parts (rad) and torque parts (N m).
+    cells : sequence of (sequence of float, sequence of float)
+        Per cell: the lean weights and the torque weights.
+    fs, tau, inv_omega_n, mgh, inertia, method1, method2
+        As :func:`identify_trials`.
+
+    Returns
+    -------
+    list of list of dict
+        Per cell, :func:`identify_trials`'s rows.
+
+    Examples
+    --------
+    >>> rng = np.random.default_rng(0)
+    >>> theta = np.cumsum(rng.normal(0, 1e-4, 6000)); theta -= theta.mean()
+    >>> noise = rng.standard_normal(6000)
+    >>> cells = [([1.0, 0.0], [1.0]), ([1.0, 1e-4], [1.0])]
+    >>> rows = identify_grid([[theta, noise]], [[600 * theta]], cells, fs=100.0, tau=0.08,
+    ...                      inv_omega_n=0.1, mgh=500.0, inertia=60.0,
+    ...                      method1={"m": 5, "first_lag": 2},
+    ...                      method2={"discard_s": 1.0, "torque_lags": [1, 2, 3]})
+    >>> [len(r) for r in rows]  # (2 + 7 quantities) x 2 estimators per cell
+    [18, 18]
+    """
+    m1 = fit_delay_free_grid(
+        lean_parts,
+        [a for a, _ in cells],
+        fs,
+        mgh,
+        inertia,
+        method="both",
+        m=int(method1["m"]),
+        first_lag=int(method1["first_lag"]),
+        discard_s=float(method2["discard_s"]),
+    )
+    m2 = fit_delayed_pid_grid(
+        lean_parts,
+        torque_parts,
+        cells,
         fs,
         tau,
         inv_omega_n,
@@ -205,6 +271,18 @@ def identify_trials(
         discard_s=float(method2["discard_s"]),
         torque_lags=[int(x) for x in method2["torque_lags"]],
     )
+    return [_rows(a, b) for a, b in zip(m1, m2, strict=True)]
+
+
+def _rows(model1: Mapping[str, tuple[float, float]], fits: Mapping[str, Any]) -> list[dict]:
+    """One cell's rows: model 1's and model 2's estimates by both estimators."""
+    rows: list[dict[str, Any]] = []
+    for estimator, how in (("OLS", "ols"), ("CR", "cr")):
+        k_eff, b_eff = model1[how]
+        rows += [
+            {"method": 1, "estimator": estimator, "quantity": "k_eff", "estimate": k_eff},
+            {"method": 1, "estimator": estimator, "quantity": "b_eff", "estimate": b_eff},
+        ]
     for estimator, how in (("OLS", "ols"), ("CR", "iv")):
         fit = fits[how]
         se = np.sqrt(np.clip(np.diag(fit.cov), 0.0, None))
@@ -325,47 +403,37 @@ def identify_subject(
         z_cop = [rng.standard_normal(len(t)) for t in base]
         for duration in durations:
             n = int(round(duration * fs))
-
-            def measured(
-                laser_sd: float,
-                cop_sd: float,
-                n: int = n,
-                base: list = base,
-                z_laser: list = z_laser,
-                z_cop: list = z_cop,
-            ) -> tuple[list, list]:
-                thetas = [
-                    (t["laser_d"].to_numpy()[:n] + laser_sd * zl[:n]) / subject["laser_height"]
-                    for t, zl in zip(base, z_laser, strict=True)
-                ]
-                torques = [
-                    (t["cop_ap"].to_numpy()[:n] + cop_sd * zc[:n]) * body.m * G
-                    for t, zc in zip(base, z_cop, strict=True)
-                ]
-                return thetas, torques
-
-            thetas, torques = measured(default_sensors["laser_d"], default_sensors["cop_ap"])
+            # the parts: noise-free signal and unit sensor noise, in lean and torque units
+            lean = [
+                np.stack([t["laser_d"].to_numpy()[:n], zl[:n]]) / subject["laser_height"]
+                for t, zl in zip(base, z_laser, strict=True)
+            ]
+            torque = [
+                np.stack([t["cop_ap"].to_numpy()[:n], zc[:n]]) * (body.m * G)
+                for t, zc in zip(base, z_cop, strict=True)
+            ]
+            sd_l, sd_c = default_sensors["laser_d"], default_sensors["cop_ap"]
             chosen, _ = scan_inv_omega_n(
-                thetas,
-                torques,
+                [x[0] + sd_l * x[1] for x in lean],
+                [y[0] + sd_c * y[1] for y in torque],
                 fs,
                 float(loop["tau"]),
                 list(inv_omega_n_grid),
                 discard_s=float(method2["discard_s"]),
             )
-            for laser_sd, cop_sd in cells:
-                thetas, torques = measured(laser_sd, cop_sd)
-                rows = identify_trials(
-                    thetas,
-                    torques,
-                    fs=fs,
-                    tau=float(loop["tau"]),
-                    inv_omega_n=chosen,
-                    mgh=mgh,
-                    inertia=inertia,
-                    method1=method1,
-                    method2=method2,
-                )
+            per_cell = identify_grid(
+                lean,
+                torque,
+                [([1.0, lz], [1.0, cz]) for lz, cz in cells],
+                fs=fs,
+                tau=float(loop["tau"]),
+                inv_omega_n=chosen,
+                mgh=mgh,
+                inertia=inertia,
+                method1=method1,
+                method2=method2,
+            )
+            for (laser_sd, cop_sd), rows in zip(cells, per_cell, strict=True):
                 for r in rows:
                     true = truth[r["quantity"]]
                     out.append(

@@ -11,7 +11,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from ...identification.controller import GAINS, controller_information
+from ...identification.controller import GAINS
+from ...identification.information import controller_information
 from ...models.body import STANDARD_GRAVITY
 
 __all__ = ["identifiability", "true_values"]
@@ -70,7 +71,7 @@ def identifiability(
 ) -> pd.DataFrame:
     """Return the Cramer-Rao relative SE of model 2's quantities for one subject's loop.
 
-    From :func:`quietstance.identification.controller.controller_information` with the
+    From :func:`quietstance.identification.information.controller_information` with the
     subject's true body and gains (white torque noise; any level): the smallest
     relative standard error any unbiased estimator can reach from ``record_s`` seconds
     of sway, and the sway needed for ``target``.

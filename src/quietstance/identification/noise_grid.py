@@ -1,0 +1,224 @@
+"""Fits of both models over a grid of sensor noise, by superposition.
+
+Tools layer: imports NumPy, :mod:`.controller`, :mod:`.delay_free` and :mod:`.linear`;
+knows no study.
+
+Sensor noise adds to the signals: in each cell of a grid the measured lean is
+theta = theta_0 + s_laser z_laser and the torque T = T_0 + s_cop z_cop. Both models'
+estimators need only second moments of signals that are linear in theta and T (model
+2's regressors and instruments; model 1's state (theta, theta') and its lagged
+products), and these moments are quadratic forms in the weights. So one pass over the
+parts (theta_0, z_laser, ...) gives every cell's fit, equal to rounding to fitting the
+cell's summed signals: :func:`fit_delayed_pid_grid`, :func:`fit_delay_free_grid`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .._checks import integer, real
+from .controller import ControllerFit, _fit_cell, _gram, _layout, _methods
+from .delay_free import delay_free_gains
+from .linear import autocorrelation, cr_estimate
+
+__all__ = ["fit_delay_free_grid", "fit_delayed_pid_grid"]
+
+
+def _weights(weights: Sequence[ArrayLike], n_parts: int, what: str) -> list[np.ndarray]:
+    """Check each cell's weights: ``n_parts`` finite numbers."""
+    out = []
+    for c, w in enumerate(weights):
+        arr = np.asarray(w, dtype=float).ravel()
+        if arr.size != n_parts or not np.isfinite(arr).all():
+            raise ValueError(f"cell {c}: give {n_parts} finite {what} weights; got {w!r}")
+        out.append(arr)
+    return out
+
+
+def fit_delayed_pid_grid(
+    theta_parts: Sequence[ArrayLike],
+    torque_parts: Sequence[ArrayLike],
+    weights: Sequence[tuple[ArrayLike, ArrayLike]],
+    fs: float,
+    tau: float,
+    inv_omega_n: float,
+    *,
+    method: str = "ols",
+    discard_s: float = 1.0,
+    theta_lags: Sequence[int] | None = None,
+    torque_lags: Sequence[int] = (1, 2, 3, 5, 8, 13),
+) -> list[ControllerFit] | list[dict[str, ControllerFit]]:
+    """Fit model 2 in every cell of a grid whose signals are weighted sums of parts.
+
+    In cell c, trial i's lean and torque are theta_i = sum_p a_cp theta_ip and
+    T_i = sum_q b_cq T_iq: e.g. the noise-free lean plus a unit sensor noise times
+    each cell's noise SD. The regressors and instruments are linear in theta and T and
+    the fits need only their second moments, which are quadratic forms in (a_c, b_c):
+    one pass over the parts gives every cell's fit, equal (to rounding) to
+    :func:`fit_delayed_pid` on the cell's summed signals.
+
+    Parameters
+    ----------
+    theta_parts, torque_parts : sequence of array_like, each shape (n_parts, n_i)
+        Per trial: the lean parts (rad) and torque parts (N m), sampled at ``fs``;
+        every trial has the same numbers of parts.
+    weights : sequence of (array_like, array_like)
+        Per cell: the lean weights a (one per lean part) and torque weights b.
+    fs, tau, inv_omega_n, method, discard_s, theta_lags, torque_lags
+        As :func:`fit_delayed_pid`.
+
+    Returns
+    -------
+    list of ControllerFit, or of dict of str to ControllerFit
+        One per cell, in the order of ``weights``; as :func:`fit_delayed_pid` returns.
+
+    Raises
+    ------
+    ValueError
+        As :func:`fit_delayed_pid`; and if a cell's weights do not match the parts or
+        are not finite.
+
+    Examples
+    --------
+    >>> from quietstance.identification.controller import fit_delayed_pid, pid_nms_regressors
+    >>> rng = np.random.default_rng(0)
+    >>> theta = np.cumsum(rng.normal(0, 1e-4, 6000)); theta -= theta.mean()
+    >>> torque = pid_nms_regressors(theta, 100.0, 0.08, 0.1) @ [600.0, 5, 100, 50, 200]
+    >>> noise = rng.standard_normal(6000)
+    >>> cells = [([1.0, sd], [1.0]) for sd in (0.0, 3e-4)]  # no noise; 0.3 mrad
+    >>> fits = fit_delayed_pid_grid([[theta, noise]], [[torque]], cells, 100.0, 0.08, 0.1,
+    ...                             method="both")
+    >>> [(round(f["ols"].gains["k"]), round(f["iv"].gains["k"])) for f in fits]
+    [(600, 600), (462, 581)]
+    >>> noisy = fit_delayed_pid([theta + 3e-4 * noise], [torque], 100.0, 0.08, 0.1)
+    >>> bool(np.isclose(noisy.gains["k"], fits[1]["ols"].gains["k"], rtol=1e-9))
+    True
+    """
+    methods = _methods(method)
+    start, lags_th, lags_tq = _layout(fs, tau, discard_s, theta_lags, torque_lags)
+    if len(theta_parts) != len(torque_parts) or not theta_parts:
+        raise ValueError("give one set of torque parts per set of lean parts, at least one trial")
+    th = [np.atleast_2d(np.asarray(x, dtype=float)) for x in theta_parts]
+    tq = [np.atleast_2d(np.asarray(x, dtype=float)) for x in torque_parts]
+    lags = (lags_th, lags_tq) if "iv" in methods else None
+    gram, n_used, (p, q) = _gram(th, tq, fs, tau, inv_omega_n, start, lags)
+    cells = []
+    lean = _weights([a for a, _ in weights], p, "lean")
+    torque = _weights([b for _, b in weights], q, "torque")
+    for a_arr, b_arr in zip(lean, torque, strict=True):
+        fits = _fit_cell(
+            gram,
+            (a_arr, b_arr),
+            (len(lags_th), len(lags_tq)),
+            n_used,
+            len(th),
+            methods,
+            inv_omega_n,
+        )
+        cells.append(fits if method == "both" else fits[method])
+    return cells
+
+
+def fit_delay_free_grid(
+    theta_parts: Sequence[ArrayLike],
+    weights: Sequence[ArrayLike],
+    fs: float,
+    mgh: float,
+    inertia: float,
+    *,
+    method: str = "cr",
+    m: int = 10,
+    first_lag: int = 2,
+    discard_s: float = 1.0,
+) -> list[tuple[float, float]] | list[dict[str, tuple[float, float]]]:
+    """Fit model 1 in every cell of a grid whose lean is a weighted sum of parts.
+
+    In cell c, trial i's lean is theta_i = sum_p a_cp theta_ip. The state
+    x = (theta, theta') is linear in theta, and CR(m) and OLS need only its lagged
+    second moments, quadratic forms in a_c: one pass over the parts gives every
+    cell's (K_eff, B_eff), equal (to rounding) to
+    :func:`quietstance.identification.delay_free.fit_delay_free` on the cell's lean.
+
+    Parameters
+    ----------
+    theta_parts : sequence of array_like, each shape (n_parts, n)
+        Per trial: the lean parts (rad), sampled at ``fs``; trials of one length.
+    weights : sequence of array_like
+        Per cell: one weight per part.
+    fs, mgh, inertia, m, first_lag, discard_s
+        As :func:`quietstance.identification.delay_free.fit_delay_free`.
+    method : {"cr", "ols", "both"}, default "cr"
+        The estimator of A; "both" gives a dict keyed "cr" and "ols" per cell.
+
+    Returns
+    -------
+    list of (float, float), or of dict of str to (float, float)
+        Per cell: (K_eff (N m/rad), B_eff (N m s/rad)).
+
+    Raises
+    ------
+    ValueError
+        If the trials differ in length or number of parts, a cell's weights do not
+        match the parts, or OLS's lag-0 sum is singular.
+
+    Examples
+    --------
+    >>> from quietstance.identification.delay_free import fit_delay_free
+    >>> from quietstance.models.double_pendulum import semi_implicit_from_continuous
+    >>> a = semi_implicit_from_continuous([[0.0, 1.0], [-200.0 / 60, -200.0 / 60]], 0.01)
+    >>> rng = np.random.default_rng(2)
+    >>> x = np.zeros((40_000, 2))
+    >>> for k in range(1, len(x)):
+    ...     x[k] = a @ x[k - 1] + [0.0, rng.normal(0, 1e-3)]
+    >>> noise = rng.standard_normal(len(x))
+    >>> cells = fit_delay_free_grid([[x[:, 0], noise]], [[1.0, 0.0], [1.0, 1e-5]], 100.0,
+    ...                             500.0, 60.0, method="both")
+    >>> [round(c["ols"][1]) for c in cells]  # sensor noise inflates OLS's damping
+    [196, 1242]
+    >>> ols = fit_delay_free([x[:, 0] + 1e-5 * noise], 100.0, 500.0, 60.0, method="ols")
+    >>> bool(np.allclose(ols, cells[1]["ols"], rtol=1e-9))
+    True
+    """
+    methods = ("cr", "ols") if method == "both" else (method,)
+    if any(x not in ("cr", "ols") for x in methods):
+        raise ValueError(f"method must be 'cr', 'ols' or 'both'; got {method!r}")
+    start = int(round(real("discard_s", discard_s, minimum=0) * fs)) + 1
+    parts = [np.atleast_2d(np.asarray(t, dtype=float)) for t in theta_parts]
+    shapes = {t.shape for t in parts}
+    if len(shapes) != 1:
+        raise ValueError(f"model 1 needs trials of one length and parts; got {sorted(shapes)}")
+    z = []
+    for th in parts:
+        rate = np.concatenate([np.zeros((len(th), 1)), np.diff(th, axis=1)], axis=1) * fs
+        trial = np.stack([th, rate], axis=-1).reshape(len(th), -1, 2)  # (parts, n, 2)
+        trial = np.concatenate(list(trial), axis=1)[start:]  # (n, 2 parts): theta_p, rate_p
+        z.append(trial - trial.mean(axis=0))
+    z_arr = np.stack(z)
+    n_parts = len(parts[0])
+    cells = _weights(weights, n_parts, "lean")
+    r = s0 = s1 = None
+    if "cr" in methods:
+        m = integer("m", m, minimum=1)
+        r = autocorrelation(z_arr, m + first_lag)
+    if "ols" in methods:
+        lead, lagged = z_arr[:, 1:], z_arr[:, :-1]
+        s1 = (np.swapaxes(lead, -1, -2) @ lagged).sum(axis=0)
+        s0 = (np.swapaxes(lagged, -1, -2) @ lagged).sum(axis=0)
+    out = []
+    for a in cells:
+        sel = np.kron(a[:, None], np.eye(2))  # (2 parts, 2)
+        fits = {}
+        if r is not None:
+            a_d = cr_estimate(sel.T @ r @ sel, m, first_lag=first_lag)
+            fits["cr"] = delay_free_gains(a_d, mgh, inertia, 1.0 / fs)
+        if s0 is not None:
+            try:
+                a_d = np.linalg.solve((sel.T @ s0 @ sel).T, (sel.T @ s1 @ sel).T).T
+            except np.linalg.LinAlgError:
+                raise ValueError("OLS: the lean's lag-0 sum is singular (no sway)") from None
+            fits["ols"] = delay_free_gains(a_d, mgh, inertia, 1.0 / fs)
+        out.append(fits if method == "both" else fits[method])
+    return out
