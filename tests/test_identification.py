@@ -19,14 +19,18 @@ from quietstance.identification.controller import (
     pid_nms_regressors,
 )
 from quietstance.identification.delay_free import delay_free_gains, fit_delay_free
+from quietstance.identification.grid_fits import (
+    fit_delay_free_grid,
+    fit_delayed_pid_grid,
+    scan_inv_omega_n,
+)
 from quietstance.identification.information import controller_information
-from quietstance.identification.noise_grid import fit_delay_free_grid, fit_delayed_pid_grid
 from quietstance.models.double_pendulum import semi_implicit_from_continuous
 from quietstance.posturography import Differentiator
 from quietstance.simulation.batch import BatchSystems, simulate_batch
 from quietstance.simulation.kernel import QUANTITIES, _nms_filter
 from quietstance.studies.identification.synthetic import simulate_subject
-from quietstance.studies.identification.tables import group_comparison
+from quietstance.studies.identification.tables import group_comparison, per_mgh
 from quietstance.studies.identification.truth import true_values
 
 FS, TAU = 100.0, 0.08
@@ -236,6 +240,19 @@ def test_with_a_noise_free_torque_every_gain_is_recovered_within_2_percent():
     assert with_noise.residual_sd == pytest.approx(1.0, rel=0.02)
 
 
+def test_the_scan_of_1_over_wn_gives_each_candidates_own_fit():
+    """The scan's one-pass residuals equal fitting each candidate separately, and the
+    scan finds the simulated 1/wn from noise-free white-noise sway."""
+    thetas, torques = _white_trials(2, 200.0, seed=6)
+    grid = [0.06, 0.08, 0.1, 0.12, 0.14]
+    best, sds = scan_inv_omega_n(thetas, torques, FS, TAU, grid, discard_s=1.0)
+    each = [fit_delayed_pid(thetas, torques, FS, TAU, g).residual_sd for g in grid]
+    np.testing.assert_allclose(sds, each, rtol=1e-9)
+    assert best == SUBJECT["inv_omega_n"]
+    with pytest.raises(ValueError, match="differ in length"):
+        scan_inv_omega_n([thetas[0]], [torques[0][:-1]], FS, TAU, grid)
+
+
 def test_the_noise_grid_fits_equal_fitting_each_cells_signals():
     """Superposition: one pass over the noise-free signals and unit noises gives, in
     every cell, what fitting that cell's noisy signals gives (both models, both
@@ -328,3 +345,33 @@ def test_the_group_comparison_puts_the_truths_test_beside_each_methods():
     assert t.loc["truth", "mean_elderly"] - t.loc["truth", "mean_young"] > 30
     few = group_comparison(pd.DataFrame(rows).head(6), ["young", "elderly"], min_group_size=3)
     assert few["note"].str.contains("too few subjects").all()
+
+
+def test_per_mgh_divides_estimates_by_the_analysis_body_and_truth_by_the_true_one():
+    est = pd.DataFrame(
+        {
+            "id": ["Y01", "Y01", "E01"],
+            "quantity": ["k_plus_kp", "ki", "b_eff"],
+            "estimate": [700.0, 90.0, 150.0],
+            "se": [7.0, 9.0, 15.0],
+            "true": [690.0, 80.0, 200.0],
+            "error_pct": [1.4, 12.5, -25.0],
+        }
+    )
+    body = pd.DataFrame(
+        {
+            "id": ["Y01", "E01"],
+            "mass": [70.0, 60.0],
+            "height": [1.75, 1.6],
+            "true_m": [68.0, 58.0],
+            "true_h": [0.91, 0.85],
+        }
+    )
+    out = per_mgh(est, body)
+    assert list(out["quantity"]) == ["k_plus_kp_per_mgh", "b_eff_per_mgh"]  # sums only
+    analysis = [0.971 * m * 9.81 * 0.52 * h for m, h in ((70.0, 1.75), (60.0, 1.6))]
+    np.testing.assert_allclose(out["estimate"], [700.0 / analysis[0], 150.0 / analysis[1]])
+    np.testing.assert_allclose(out["true"], [690.0 / (68 * 9.81 * 0.91), 200 / (58 * 9.81 * 0.85)])
+    np.testing.assert_allclose(out["error_pct"], 100 * (out["estimate"] / out["true"] - 1))
+    with pytest.raises(ValueError, match="not in the cohort"):
+        per_mgh(est, body.iloc[:1])

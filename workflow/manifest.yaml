@@ -389,6 +389,7 @@
   compute:
     - quietstance.studies.masani2014.experiment.cohort.draw_cohort
     - quietstance.studies.identification.tables.group_comparison
+    - quietstance.studies.identification.tables.per_mgh
   plot: quietstance.studies.identification.plots.plot_groups
   outputs:
     - results/identification/figures/groups.png

@@ -135,10 +135,10 @@ Identification (:mod:`quietstance.identification`)
    identification.controller.pid_nms_regressors      -- the delayed PID regressors
    identification.controller.fit_delayed_pid         -- model 2 by OLS or instruments
    identification.controller.ControllerFit           -- model 2 estimate
-   identification.controller.scan_inv_omega_n        -- 1/wn by fit
    identification.information.controller_information -- Cramer-Rao information per second
-   identification.noise_grid.fit_delayed_pid_grid    -- model 2 over a sensor-noise grid
-   identification.noise_grid.fit_delay_free_grid     -- model 1 over a sensor-noise grid
+   identification.grid_fits.fit_delayed_pid_grid     -- model 2 over a sensor-noise grid
+   identification.grid_fits.fit_delay_free_grid      -- model 1 over a sensor-noise grid
+   identification.grid_fits.scan_inv_omega_n         -- 1/wn by fit, one pass
    identification.scalar.scalar_autocorrelation      -- scalar R(k)
    identification.scalar.scalar_cr_estimate          -- scalar CR(m)
    identification.scalar.scalar_ols_estimate         -- scalar OLS
@@ -276,6 +276,7 @@ Identification from sway (:mod:`quietstance.studies.identification`)
    studies.identification.tables.delay_free_bias          -- model 1's own bias
    studies.identification.tables.identifiability_summary  -- over subjects
    studies.identification.tables.group_comparison         -- young vs elderly, with the truth
+   studies.identification.tables.per_mgh                  -- the sums over each m g h
    studies.identification.realdata.identify_hbedb         -- the HBEDB's subjects
    studies.identification.realdata.normalised_summary     -- over m g h
    studies.identification.plots.plot_heatmaps             -- error over the sensor grid

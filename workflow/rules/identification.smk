@@ -100,6 +100,8 @@ rule identification_synthetic_summarise:
     input:
         estimates=rules.identification_synthetic_gather.output.estimates,
         identifiability=rules.identification_synthetic_gather.output.identifiability,
+        default=rules.identification_synthetic_draw_cohort.output.default,
+        variant=rules.identification_synthetic_draw_cohort.output.variant,
     output:
         summary=f"{IDENT_DIR}/tables/error_summary.csv",
         bias=f"{IDENT_DIR}/tables/delay_free_bias.csv",

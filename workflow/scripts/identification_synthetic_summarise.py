@@ -8,6 +8,7 @@ from quietstance.studies.identification.tables import (
     error_summary,
     group_comparison,
     identifiability_summary,
+    per_mgh,
 )
 
 log = setup_logging(snakemake.log[0])
@@ -34,8 +35,18 @@ changed = here[here["cohort"] == "variant"]
 variant = pd.concat(
     [base[~base["id"].isin(changed["id"])].assign(cohort="variant"), changed], ignore_index=True
 )
-groups = group_comparison(
-    pd.concat([base, variant], ignore_index=True), p.levels, min_group_size=p.min_group_size
+# and the sums over each subject's m g h: the body-size-free comparison
+cohorts = {
+    name: pd.read_csv(snakemake.input[name], dtype={"id": str}) for name in ("default", "variant")
+}
+both = pd.concat(
+    [base, variant]
+    + [
+        per_mgh(t[t["cohort"] == name], cohorts[name])
+        for name, t in (("default", base), ("variant", variant))
+    ],
+    ignore_index=True,
 )
+groups = group_comparison(both, p.levels, min_group_size=p.min_group_size)
 write_table(groups, snakemake.output.groups)
 log.info("%d error cells; %d group comparisons", len(summary), len(groups))

@@ -13,8 +13,8 @@ Tools layer: knows no study.
   identified from lean and torque by OLS and lagged instruments;
 - :mod:`.information` -- the Cramer-Rao information of that loop: how far sway can
   tell its gains apart;
-- :mod:`.noise_grid` -- both models' fits over a grid of sensor noise by
-  superposition, from one pass over the data.
+- :mod:`.grid_fits` -- both models' fits over a grid of sensor noise by
+  superposition, and model 2's over candidate 1/wn, each from one pass over the data.
 """
 
 from .linear import (

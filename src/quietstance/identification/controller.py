@@ -44,7 +44,7 @@ estimator).
 
 Sensor noise adds to the signals, and the regressors and instruments are linear in
 them, so the fits' second moments are quadratic forms in the noise levels:
-:func:`.noise_grid.fit_delayed_pid_grid` fits every cell of a sensor-noise grid from one pass over
+:func:`.grid_fits.fit_delayed_pid_grid` fits every cell of a sensor-noise grid from one pass over
 the noise-free signals and unit noises.
 """
 
@@ -67,7 +67,6 @@ __all__ = [
     "fit_delayed_pid",
     "nms_filter",
     "pid_nms_regressors",
-    "scan_inv_omega_n",
 ]
 
 GAINS = ("k", "b", "kp", "ki", "kd")
@@ -438,47 +437,3 @@ def fit_delayed_pid(
         gram, one, (len(lags_th), len(lags_tq)), n_used, len(thetas), methods, inv_omega_n
     )
     return fits if method == "both" else fits[method]
-
-
-def scan_inv_omega_n(
-    thetas: Sequence[ArrayLike],
-    torques: Sequence[ArrayLike],
-    fs: float,
-    tau: float,
-    grid: Sequence[float],
-    **options: object,
-) -> tuple[float, FloatArray]:
-    """Choose 1/wn by fit: the grid value whose OLS fit of model 2 leaves the least residual.
-
-    Parameters
-    ----------
-    thetas, torques, fs, tau
-        As :func:`fit_delayed_pid`.
-    grid : sequence of float
-        Candidate 1/wn values (s), each > 0.
-    **options
-        Passed to :func:`fit_delayed_pid` (``discard_s``).
-
-    Returns
-    -------
-    best : float
-        The chosen 1/wn (s).
-    residual_sd : ndarray, shape (len(grid),)
-        Each candidate's residual SD (N m).
-
-    Examples
-    --------
-    >>> rng = np.random.default_rng(1)
-    >>> theta = np.cumsum(rng.normal(0, 1e-4, 6000)); theta -= theta.mean()
-    >>> torque = pid_nms_regressors(theta, 100.0, 0.08, 0.12) @ [600.0, 5, 100, 50, 200]
-    >>> scan_inv_omega_n([theta], [torque + rng.normal(0, 1e-3, 6000)], 100.0, 0.08,
-    ...                  [0.08, 0.1, 0.12, 0.14])[0]
-    0.12
-    """
-    sds = np.array(
-        [
-            fit_delayed_pid(thetas, torques, fs, tau, g, method="ols", **options).residual_sd
-            for g in grid
-        ]
-    )
-    return float(grid[int(np.argmin(sds))]), sds

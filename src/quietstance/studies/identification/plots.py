@@ -210,8 +210,9 @@ def plot_groups(groups: pd.DataFrame, levels: Sequence[str]) -> Figure:
     Returns
     -------
     matplotlib.figure.Figure
-        One row per (cohort, design), columns stiffness and damping: the difference of
-        means for the truth and each (model, estimator), with Student's p.
+        One row per (cohort, design), columns stiffness and damping, and both over
+        each subject's m g h: the difference of means for the truth and each (model,
+        estimator), with Student's p.
 
     Examples
     --------
@@ -220,17 +221,24 @@ def plot_groups(groups: pd.DataFrame, levels: Sequence[str]) -> Figure:
     ...                        note="")
     ...                   for m, q in [(1, "k_eff"), (1, "b_eff"), (2, "k_plus_kp"),
     ...                                (2, "b_plus_kd")] for e in ("OLS", "CR", "truth")])
-    >>> len(plot_groups(g, ["young", "elderly"]).axes)
-    2
+    >>> len(plot_groups(g, ["young", "elderly"]).axes)  # the over-m g h panels empty here
+    4
     """
     a, b = levels
     combos = list(dict.fromkeys(zip(groups["cohort"], groups["design"], strict=True)))
-    kinds = [("stiffness", {1: "k_eff", 2: "k_plus_kp"}), ("damping", {1: "b_eff", 2: "b_plus_kd"})]
-    fig, axes = plt.subplots(len(combos), 2, figsize=(11, 2.8 * len(combos)), squeeze=False)
+    kinds = [
+        ("stiffness", "N m/rad", {1: "k_eff", 2: "k_plus_kp"}),
+        ("damping", "N m s/rad", {1: "b_eff", 2: "b_plus_kd"}),
+        ("stiffness / m g h", "dimensionless", {1: "k_eff_per_mgh", 2: "k_plus_kp_per_mgh"}),
+        ("damping / m g h", "s", {1: "b_eff_per_mgh", 2: "b_plus_kd_per_mgh"}),
+    ]
+    fig, axes = plt.subplots(
+        len(combos), len(kinds), figsize=(19, 2.8 * len(combos)), squeeze=False
+    )
     bars = [("truth", 2), ("OLS", 1), ("CR", 1), ("OLS", 2), ("CR", 2)]  # one true sum
     for r, (cohort, design) in enumerate(combos):
         g = groups[(groups["cohort"] == cohort) & (groups["design"] == design)]
-        for c, (kind, quantity) in enumerate(kinds):
+        for c, (kind, unit, quantity) in enumerate(kinds):
             ax = axes[r, c]
             labels, diffs, ps = [], [], []
             for estimator, method in bars:
@@ -256,9 +264,7 @@ def plot_groups(groups: pd.DataFrame, levels: Sequence[str]) -> Figure:
                 )
             ax.axhline(0, color="k", lw=0.6)
             ax.set_xticks(x, labels, fontsize=7)
-            ax.set_ylabel(
-                f"{b} - {a} ({'N m/rad' if kind == 'stiffness' else 'N m s/rad'})", fontsize=8
-            )
+            ax.set_ylabel(f"{b} - {a} ({unit})", fontsize=8)
             ax.set_title(f"{kind}: {cohort} cohort, {design} noise", fontsize=9, loc="left")
     fig.tight_layout()
     return fig

@@ -21,7 +21,7 @@ from typing import Any
 
 import pandas as pd
 
-from ...identification.controller import scan_inv_omega_n
+from ...identification.grid_fits import scan_inv_omega_n
 from ...models.body import STANDARD_GRAVITY, anthropometry
 from ...recordings.checks import Plausibility
 from ...recordings.hbedb import HBEDBFolder, hbedb_subjects, read_hbedb_trial

@@ -17,7 +17,7 @@ draw_cohort`), each process-noise design and each trial length:
   noise level alone);
 * the lean is theta = laser_d / laser_height and the torque T = m g COP with m from the
   anthropometric regression (never the true body); 1/wn is chosen by fit
-  (:func:`quietstance.identification.controller.scan_inv_omega_n`) at the default
+  (:func:`quietstance.identification.grid_fits.scan_inv_omega_n`) at the default
   sensor noise and kept for the other cells; tau is known;
 * model 1 (delay-free, Lee et al.) and model 2 (delayed PID with the NMS filter) are
   estimated by OLS and by the correlation estimator (CR(m) from lag 2 for model 1, the
@@ -33,8 +33,12 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from ...identification.controller import GAINS, scan_inv_omega_n
-from ...identification.noise_grid import fit_delay_free_grid, fit_delayed_pid_grid
+from ...identification.controller import GAINS
+from ...identification.grid_fits import (
+    fit_delay_free_grid,
+    fit_delayed_pid_grid,
+    scan_inv_omega_n,
+)
 from ...models.body import STANDARD_GRAVITY, anthropometry
 from ...posturography import Differentiator
 from ...rng import make_rng
@@ -220,7 +224,7 @@ def identify_grid(
 
     Cell c's lean and torque are weighted sums of the parts (e.g. the noise-free signal
     and a unit noise): the fits come from one pass over the parts
-    (:mod:`quietstance.identification.noise_grid`).
+    (:mod:`quietstance.identification.grid_fits`).
 
     Parameters
     ----------

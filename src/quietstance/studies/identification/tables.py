@@ -1,6 +1,7 @@
 """The identification study's tables: errors against the truth, bias, identifiability, groups.
 
-Studies layer: imports :mod:`quietstance.stats` and pandas.
+Studies layer: imports :mod:`quietstance.stats`, :mod:`quietstance.models.body` and
+pandas.
 """
 
 from __future__ import annotations
@@ -10,6 +11,7 @@ from collections.abc import Sequence
 import numpy as np
 import pandas as pd
 
+from ...models.body import STANDARD_GRAVITY, anthropometry
 from ...stats import group_tests
 
 __all__ = [
@@ -18,7 +20,11 @@ __all__ = [
     "error_summary",
     "group_comparison",
     "identifiability_summary",
+    "per_mgh",
 ]
+
+SUMMED = ("k_eff", "b_eff", "k_plus_kp", "b_plus_kd")
+"""The stiffness and damping sums that :func:`per_mgh` normalises."""
 
 KEYS = ["design", "duration_s", "laser_sd_m", "cop_sd_m", "method", "estimator", "quantity"]
 """The columns that identify one cell of the error summary."""
@@ -183,3 +189,59 @@ def group_comparison(
         test.pop("measure", None)
         rows.append(base | test | {"note": ""})
     return pd.DataFrame(rows)
+
+
+def per_mgh(estimates: pd.DataFrame, cohort: pd.DataFrame) -> pd.DataFrame:
+    """Return the stiffness and damping sums normalised by each subject's m g h.
+
+    The estimate is divided by the analysis's m g h (the anthropometric regression of
+    the subject's mass and height, :func:`quietstance.models.body.anthropometry`: what
+    a study of real people knows), the true value by the true body's. Stiffness/mgh is
+    dimensionless (1 = the least that stands), damping/mgh in s.
+
+    Parameters
+    ----------
+    estimates : DataFrame
+        :func:`quietstance.studies.identification.synthetic.identify_subject`'s rows.
+    cohort : DataFrame
+        The cohort table (``id``, ``mass``, ``height``, ``true_m``, ``true_h``).
+
+    Returns
+    -------
+    DataFrame
+        The rows of :data:`SUMMED`, quantity suffixed ``_per_mgh``, with ``estimate``,
+        ``se`` and ``true`` normalised (``error_pct`` is recomputed).
+
+    Raises
+    ------
+    ValueError
+        If a subject of the estimates is not in the cohort table.
+
+    Examples
+    --------
+    >>> est = pd.DataFrame({"id": ["Y01"], "quantity": ["k_plus_kp"], "estimate": [700.0],
+    ...                     "se": [7.0], "true": [690.0]})
+    >>> body = pd.DataFrame({"id": ["Y01"], "mass": [70.0], "height": [1.75],
+    ...                      "true_m": [68.0], "true_h": [0.91]})
+    >>> round(float(per_mgh(est, body)["estimate"].iloc[0]), 3)  # 700 / (0.971 70 g 0.91)
+    1.154
+    """
+    rows = estimates[estimates["quantity"].isin(SUMMED)].copy()
+    bodies = cohort.drop_duplicates("id").set_index("id")
+    missing = sorted(set(rows["id"]) - set(bodies.index))
+    if missing:
+        raise ValueError(f"subjects {missing[:5]} of the estimates are not in the cohort table")
+    b = bodies.loc[rows["id"]]
+    models = [
+        anthropometry(float(m), float(h)) for m, h in zip(b["mass"], b["height"], strict=True)
+    ]
+    mgh = [body.m * STANDARD_GRAVITY * body.h for body in models]
+    true_mgh = (b["true_m"] * STANDARD_GRAVITY * b["true_h"]).to_numpy()
+    rows["estimate"] = rows["estimate"].to_numpy() / np.asarray(mgh)
+    if "se" in rows:
+        rows["se"] = rows["se"].to_numpy() / np.asarray(mgh)
+    rows["true"] = rows["true"].to_numpy() / true_mgh
+    rows["quantity"] = rows["quantity"] + "_per_mgh"
+    if "error_pct" in rows:
+        rows["error_pct"] = 100.0 * (rows["estimate"] / rows["true"] - 1.0)
+    return rows.reset_index(drop=True)

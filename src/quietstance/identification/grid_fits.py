@@ -1,4 +1,4 @@
-"""Fits of both models over a grid of sensor noise, by superposition.
+"""Fits over a grid from one pass over the data: sensor noise (both models), 1/wn (model 2).
 
 Tools layer: imports NumPy, :mod:`.controller`, :mod:`.delay_free` and :mod:`.linear`;
 knows no study.
@@ -10,6 +10,10 @@ estimators need only second moments of signals that are linear in theta and T (m
 products), and these moments are quadratic forms in the weights. So one pass over the
 parts (theta_0, z_laser, ...) gives every cell's fit, equal to rounding to fitting the
 cell's summed signals: :func:`fit_delayed_pid_grid`, :func:`fit_delay_free_grid`.
+
+Model 2's NMS filter is not linear in 1/wn, but its regressors theta and theta' do not
+depend on it: :func:`scan_inv_omega_n` fits every candidate 1/wn from one Gram matrix
+of the shared columns and each candidate's delayed ones.
 """
 
 from __future__ import annotations
@@ -20,11 +24,20 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._checks import integer, real
-from .controller import ControllerFit, _fit_cell, _gram, _layout, _methods
+from .controller import (
+    GAINS,
+    ControllerFit,
+    FloatArray,
+    _fit_cell,
+    _gram,
+    _layout,
+    _methods,
+    pid_nms_regressors,
+)
 from .delay_free import delay_free_gains
 from .linear import autocorrelation, cr_estimate
 
-__all__ = ["fit_delay_free_grid", "fit_delayed_pid_grid"]
+__all__ = ["fit_delay_free_grid", "fit_delayed_pid_grid", "scan_inv_omega_n"]
 
 
 def _weights(weights: Sequence[ArrayLike], n_parts: int, what: str) -> list[np.ndarray]:
@@ -222,3 +235,76 @@ def fit_delay_free_grid(
             fits["ols"] = delay_free_gains(a_d, mgh, inertia, 1.0 / fs)
         out.append(fits if method == "both" else fits[method])
     return out
+
+
+def scan_inv_omega_n(
+    thetas: Sequence[ArrayLike],
+    torques: Sequence[ArrayLike],
+    fs: float,
+    tau: float,
+    grid: Sequence[float],
+    *,
+    discard_s: float = 1.0,
+) -> tuple[float, FloatArray]:
+    """Choose 1/wn by fit: the grid value whose OLS fit of model 2 leaves the least residual.
+
+    Parameters
+    ----------
+    thetas, torques, fs, tau
+        As :func:`quietstance.identification.controller.fit_delayed_pid`.
+    grid : sequence of float
+        Candidate 1/wn values (s), each > 0.
+    discard_s : float, default 1
+        As :func:`quietstance.identification.controller.fit_delayed_pid`.
+
+    Returns
+    -------
+    best : float
+        The chosen 1/wn (s).
+    residual_sd : ndarray, shape (len(grid),)
+        Each candidate's residual SD (N m).
+
+    Examples
+    --------
+    >>> from quietstance.identification.controller import pid_nms_regressors
+    >>> rng = np.random.default_rng(1)
+    >>> theta = np.cumsum(rng.normal(0, 1e-4, 6000)); theta -= theta.mean()
+    >>> torque = pid_nms_regressors(theta, 100.0, 0.08, 0.12) @ [600.0, 5, 100, 50, 200]
+    >>> scan_inv_omega_n([theta], [torque + rng.normal(0, 1e-3, 6000)], 100.0, 0.08,
+    ...                  [0.08, 0.1, 0.12, 0.14])[0]
+    0.12
+    """
+    candidates = [real("1/wn candidate", g, minimum=0, strict=True) for g in grid]
+    if not candidates:
+        raise ValueError("give at least one candidate 1/wn")
+    start, _, _ = _layout(fs, tau, discard_s, None, ())
+    if len(thetas) != len(torques) or not thetas:
+        raise ValueError("give one torque series per lean series, at least one trial")
+    # one Gram matrix of [theta, theta', T, the three delayed columns of each candidate]:
+    # each candidate's OLS is a block of it (the same sums as fit_delayed_pid's)
+    gram, n_used = None, 0
+    for t, (theta, torque) in enumerate(zip(thetas, torques, strict=True)):
+        th, tq = np.asarray(theta, dtype=float), np.asarray(torque, dtype=float)
+        if th.shape != tq.shape or th.ndim != 1:
+            raise ValueError(f"trial {t}: theta and torque differ in length")
+        if th.size <= start + 10:
+            raise ValueError(f"trial {t} has {th.size} samples; it needs more than {start + 10}")
+        if not np.isfinite(tq).all():
+            raise ValueError(f"trial {t}: the torque is not finite")
+        regs = [pid_nms_regressors(th, fs, tau, g) for g in candidates]
+        w = np.concatenate([regs[0][:, :2], tq[:, None], *(r[:, 2:] for r in regs)], axis=1)
+        w = w[start:]
+        w -= np.ones(len(w)) @ w / len(w)
+        gram = w.T @ w if gram is None else gram + w.T @ w
+        n_used += len(w)
+    k = len(GAINS)
+    sds = np.empty(len(candidates))
+    for i in range(len(candidates)):
+        idx = [0, 1, 3 + 3 * i, 4 + 3 * i, 5 + 3 * i]
+        xtx, xty, yty = gram[np.ix_(idx, idx)], gram[idx, 2], gram[2, 2]
+        if np.linalg.cond(xtx) > 1e14:
+            raise ValueError("the design is singular: no sway to identify the controller from")
+        beta = np.linalg.solve(xtx, xty)
+        rss = max(yty - 2.0 * float(beta @ xty) + float(beta @ xtx @ beta), 0.0)
+        sds[i] = np.sqrt(rss / max(n_used - k - len(thetas), 1))
+    return float(candidates[int(np.argmin(sds))]), sds
