@@ -79,17 +79,14 @@ def slurm_cluster() -> Iterator[Path]:
                 assert not any(daemons_running().values())
 
 
-# the studies run through SLURM: the scattered Masani simulation (with a scatter count
-# other than the local run's) and the Lee scalar study, every kind of rule (scattered,
-# gathered, summarised, drawn); the rest of the small config would only add minutes of
-# per-job start-up (each job starts its own Snakemake), not another kind of job
+# the studies run through SLURM: the scattered Masani simulation up to Figs. 4 and 5
+# (with a scatter count other than the local run's) and the Lee scalar study: every
+# kind of rule (scattered, gathered, summarised, drawn); the rest of the small config
+# would only add minutes of per-job start-up (each job starts its own Snakemake), not
+# another kind of job
 SLURM_TARGETS = (
     "masani2014_simulation_plot_fig4",
     "masani2014_simulation_plot_fig5",
-    "masani2014_simulation_plot_noise_map",
-    "masani2014_simulation_plot_sensitivity",
-    "masani2014_simulation_plot_screening",
-    "masani2014_simulation_plot_sway",
     "lee2021_scalar_plot_fig1",
     "lee2021_scalar_plot_fig2",
 )
@@ -128,7 +125,7 @@ def test_the_slurm_profile_runs_two_studies_through_slurm(slurm_cluster, small_r
         check=True,
     ).stdout.split()
     jobs = {job_id: (state, comment) for job_id, state, comment in (r.split("|") for r in records)}
-    assert len(submitted) >= 20
+    assert len(submitted) >= 15
     assert set(jobs) == set(submitted)
     assert {state for state, _ in jobs.values()} == {"COMPLETED"}
     ran = {
@@ -151,6 +148,6 @@ def test_the_slurm_profile_runs_two_studies_through_slurm(slurm_cluster, small_r
         assert re.search(rf"(Allocate|Started) JobId={job_id} ", ctld), job_id
         assert f"JobId={job_id} done" in ctld, job_id
     tables = table_hashes(workdir)
-    assert len(tables) >= 20
+    assert len(tables) >= 15
     local = table_hashes(small_run)
     assert tables == {path: local[path] for path in tables}

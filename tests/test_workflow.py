@@ -671,12 +671,24 @@ def test_the_html_report_builds_without_docutils_warnings(small_run, tmp_path):
     assert "a reproduction of two papers on human quiet standing" in html  # the front page
 
 
+# every rule that writes a table (the figures' rules write none): at -j1 they are half
+# the small config's run time
+TABLE_TARGETS = (
+    "claims_judge",
+    "masani2014_simulation_simulate_examples",
+    "identification_synthetic_summarise",
+    "identification_realdata_identify",
+    "realdata_com_validate",
+)
+
+
 def test_at_j1_killed_mid_simulation_the_rerun_gives_the_j2_tables(small_run, tmp_path):
     """Two checks in one run (each full run of the small config costs a minute): the
     tables at -j1 equal those at -j2, and a run killed mid-simulation, unlocked and
-    rerun, ends with the same tables and no temporaries."""
+    rerun, ends with the same tables and no temporaries. The run builds every table,
+    not the figures."""
     workdir = make_workdir(tmp_path / "killed")
-    cmd = snakemake_cmd(workdir, "-j1")
+    cmd = snakemake_cmd(workdir, "-j1", *TABLE_TARGETS)
     proc = subprocess.Popen(
         cmd,
         cwd=workdir,
@@ -693,8 +705,8 @@ def test_at_j1_killed_mid_simulation_the_rerun_gives_the_j2_tables(small_run, tm
     proc.wait()
     assert not (workdir / MASANI / "tables" / "simulation_covariances.csv").exists()
     snakemake(workdir, "--unlock")
-    snakemake(workdir, "-j1")
-    assert table_hashes(workdir) == table_hashes(small_run)
+    snakemake(workdir, "-j1", *TABLE_TARGETS)
+    assert table_hashes(workdir) == table_hashes(small_run)  # every table, the same bits
     # a job killed inside a write left a temporary file; its rerun removed it
     hidden = (workdir / "results").rglob(".*")
     assert not [p for p in hidden if p.name != ".snakemake_timestamp"], "temporaries left"

@@ -12,6 +12,7 @@ import matplotlib
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
+from matplotlib.ticker import NullLocator
 
 from ....plotting import plt
 
@@ -218,6 +219,10 @@ def plot_noise_map(
     for ax in flat:
         ax.set_xscale("log")
         ax.set_yscale("log")
+        # decade ticks only: the minor ticks of 16 shared log axes were more than half
+        # of the figure's drawing time, and the cells are a decade apart or less
+        ax.xaxis.set_minor_locator(NullLocator())
+        ax.yaxis.set_minor_locator(NullLocator())
     for ax in axes[-1]:
         ax.set_xlabel("σ2/σ1: motor / sensory noise (N m/rad)", fontsize=8)
     for ax in axes[:, 0]:
