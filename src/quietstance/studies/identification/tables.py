@@ -161,7 +161,7 @@ def group_comparison(
     >>> t = pd.DataFrame({"cohort": "default", "design": "white", "method": 1,
     ...                   "estimator": "CR", "quantity": "k_eff",
     ...                   "group": ["young"] * 5 + ["elderly"] * 5, "id": range(10),
-    ...                   "estimate": rng.normal(700, 50, 10), "true": 700.0})
+    ...                   "estimate": rng.normal(700, 50, 10), "true": rng.normal(700, 40, 10)})
     >>> sorted(group_comparison(t, ["young", "elderly"])["estimator"])
     ['CR', 'truth']
     """
