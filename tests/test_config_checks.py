@@ -115,6 +115,17 @@ def test_each_cross_key_check_names_both_keys(path, value, keys):
         validate(cfg, SCHEMA)
 
 
+def test_too_few_instruments_for_model_2_name_both_keys():
+    cfg = _edit("identification.fs", 25.0)  # tau fs = 2: no lean lag in 3..2
+    cfg["identification"]["method2"]["torque_lags"] = [1, 2]
+    problems = check_config(cfg)
+    assert len(problems) == 1, problems
+    for key in ("identification.method2.torque_lags", "identification.fs", "2 instruments"):
+        assert key in problems[0], (key, problems[0])
+    cfg["identification"]["method2"]["torque_lags"] = [1, 2, 3, 5, 8]
+    assert check_config(cfg) == []
+
+
 def test_repeated_pendulum_names_are_refused():
     pendulums = FULL["masani2014"]["simulation"]["pendulums"]
     cfg = _edit("masani2014.simulation.pendulums", [pendulums[0], pendulums[0]])

@@ -285,6 +285,14 @@ def test_the_noise_grid_fits_equal_fitting_each_cells_signals():
             np.testing.assert_allclose(fits1[how], ref, rtol=1e-9)
     with pytest.raises(ValueError, match="cell 0: give 2 finite lean"):
         fit_delayed_pid_grid(lean, torque, [([1.0], [1.0, 0.0])], FS, TAU, 0.1)
+    with pytest.raises(ValueError, match="cell 1: give 2 finite lean"):
+        fit_delay_free_grid(lean, [[1.0, 0.0], [1.0, np.nan]], FS, 520.0, 58.0)
+    with pytest.raises(ValueError, match="at least one cell"):
+        fit_delayed_pid_grid(lean, torque, [], FS, TAU, 0.1)
+    with pytest.raises(ValueError, match="finite 1-D"):  # a NaN in a part is named
+        fit_delayed_pid_grid(
+            [np.stack([thetas[0] * np.nan, z_l[0]])], [torque[0]], weights, FS, TAU, 0.1
+        )
 
 
 def test_the_cramer_rao_bound_equals_the_spread_ols_reports():
@@ -312,6 +320,8 @@ def test_bad_inputs_are_refused_naming_what_is_wrong():
         fit_delayed_pid([theta], [theta], 100.0, 0.08, 0.1, method="iv", theta_lags=[3, 9])
     with pytest.raises(ValueError, match="theta lag"):  # its noise is in the rate
         fit_delayed_pid([theta], [theta], 100.0, 0.08, 0.1, method="iv", theta_lags=[2])
+    with pytest.raises(ValueError, match="at least 5 instruments"):  # tau fs = 2: no lean lag
+        fit_delayed_pid([theta], [theta], 25.0, 0.08, 0.1, method="iv", torque_lags=[1, 2])
     with pytest.raises(ValueError, match="method"):
         fit_delayed_pid([theta], [theta], 100.0, 0.08, 0.1, method="lasso")
     with pytest.raises(ValueError, match="no sway"):

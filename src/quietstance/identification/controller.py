@@ -244,6 +244,13 @@ def _lagged(x: FloatArray, lag: int) -> FloatArray:
     return np.concatenate([np.full(lag, x[0]), x[:-lag]]) if lag else x
 
 
+def _lag_block(x: FloatArray, lags: Sequence[int]) -> FloatArray:
+    """Return the columns of x at each lag, shape (n, len(lags)) (none: (n, 0))."""
+    if not lags:
+        return np.empty((x.size, 0))
+    return np.stack([_lagged(x, lag) for lag in lags], axis=1)
+
+
 def _layout(
     fs: float,
     tau: float,
@@ -267,6 +274,15 @@ def _layout(
         int(round(real("discard_s", discard_s, minimum=0) * fs)) + n_delay + 3
     )  # the delayed second-order rate
     return max(start, max([*lags_th, *lags_tq, 0]) + 1), lags_th, lags_tq
+
+
+def _enough_instruments(methods: tuple[str, ...], lags_th: list[int], lags_tq: list[int]) -> None:
+    """Refuse an instrumental fit with fewer instruments than gains."""
+    if "iv" in methods and len(lags_th) + len(lags_tq) < len(GAINS):
+        raise ValueError(
+            f"the instrumental estimator needs at least {len(GAINS)} instruments for the "
+            f"{len(GAINS)} gains; got {len(lags_th)} lean lags and {len(lags_tq)} torque lags"
+        )
 
 
 def _gram(
@@ -299,8 +315,7 @@ def _gram(
             raise ValueError(f"trial {t}: the torque is not finite")
         cols = [pid_nms_regressors(x, fs, tau, inv_omega_n) for x in th] + [tq.T]
         if lags is not None:
-            cols += [np.stack([_lagged(x, lag) for lag in lags[0]], axis=1) for x in th]
-            cols += [np.stack([_lagged(y, lag) for lag in lags[1]], axis=1) for y in tq]
+            cols += [_lag_block(x, lags[0]) for x in th] + [_lag_block(y, lags[1]) for y in tq]
         w = np.concatenate(cols, axis=1)[start:]
         w -= np.ones(len(w)) @ w / len(w)  # the trial's means (a BLAS product: fast)
         gram = w.T @ w if gram is None else gram + w.T @ w
@@ -420,6 +435,7 @@ def fit_delayed_pid(
     """
     methods = _methods(method)
     start, lags_th, lags_tq = _layout(fs, tau, discard_s, theta_lags, torque_lags)
+    _enough_instruments(methods, lags_th, lags_tq)
     if len(thetas) != len(torques) or not thetas:
         raise ValueError("give one torque series per lean series, at least one trial")
     as_part = [np.asarray(x, dtype=float).reshape(1, -1) for x in (*thetas, *torques)]

@@ -28,6 +28,7 @@ from .controller import (
     GAINS,
     ControllerFit,
     FloatArray,
+    _enough_instruments,
     _fit_cell,
     _gram,
     _layout,
@@ -41,7 +42,9 @@ __all__ = ["fit_delay_free_grid", "fit_delayed_pid_grid", "scan_inv_omega_n"]
 
 
 def _weights(weights: Sequence[ArrayLike], n_parts: int, what: str) -> list[np.ndarray]:
-    """Check each cell's weights: ``n_parts`` finite numbers."""
+    """Check each cell's weights: ``n_parts`` finite numbers, at least one cell."""
+    if len(weights) == 0:
+        raise ValueError("give the weights of at least one cell")
     out = []
     for c, w in enumerate(weights):
         arr = np.asarray(w, dtype=float).ravel()
@@ -112,6 +115,7 @@ def fit_delayed_pid_grid(
     """
     methods = _methods(method)
     start, lags_th, lags_tq = _layout(fs, tau, discard_s, theta_lags, torque_lags)
+    _enough_instruments(methods, lags_th, lags_tq)
     if len(theta_parts) != len(torque_parts) or not theta_parts:
         raise ValueError("give one set of torque parts per set of lean parts, at least one trial")
     th = [np.atleast_2d(np.asarray(x, dtype=float)) for x in theta_parts]

@@ -394,6 +394,15 @@ def _identification(cfg: Mapping[str, Any], workdir: Path) -> Iterator[str]:
             f"config key '{where}.fs' is {ident['fs']} Hz: the delay "
             f"'masani2014.simulation.tau' ({tau} s) must be a whole number (>= 2) of samples"
         )
+    lags = ident["method2"]["torque_lags"]
+    n_instruments = max(int(round(steps)) - 2, 0) + len(lags)  # lean lags 3..tau fs
+    if n_instruments < 5:
+        yield (
+            f"config key '{where}.method2.torque_lags' ({lags}) and '{where}.fs' "
+            f"({ident['fs']} Hz) give model 2's instrumental estimator {n_instruments} "
+            "instruments (the lean at lags 3..tau fs, the torque at these lags) for its 5 "
+            "gains: give more torque lags or a higher rate"
+        )
     groups = cfg["masani2014"]["experiment"]["groups"]
     for group in ident["variant"]:
         if group not in groups:
