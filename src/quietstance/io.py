@@ -120,11 +120,15 @@ def save_figure(fig: Any, paths: list[str] | tuple[str, ...], dpi: int = 200) ->
     >>> sorted(p.suffix for p in folder.iterdir())
     ['.pdf', '.png']
     """
+    # the tight bounding box once for every format (with bbox_inches="tight" each save
+    # would draw the figure twice), padded as "tight" pads (0.1 in)
+    get_renderer = getattr(fig.canvas, "get_renderer", None)
+    bbox = fig.get_tightbbox(get_renderer()).padded(0.1) if get_renderer else "tight"
     for path in paths:
         suffix = Path(path).suffix.lower().lstrip(".")
         metadata = {"CreationDate": None} if suffix == "pdf" else None
         with atomic_path(path) as tmp:
-            fig.savefig(tmp, format=suffix, dpi=dpi, metadata=metadata, bbox_inches="tight")
+            fig.savefig(tmp, format=suffix, dpi=dpi, metadata=metadata, bbox_inches=bbox)
 
 
 def setup_logging(log_path: str | os.PathLike[str] | None) -> logging.Logger:

@@ -154,51 +154,57 @@ def pid_nms_regressors(theta: ArrayLike, fs: float, tau: float, inv_omega_n: flo
     >>> x[-1].round(6).tolist()  # a constant lean: no rate; the integral, delayed, grows
     [1.0, 0.0, 1.0, 1.705, 0.0]
     """
-    th = np.asarray(theta, dtype=float)
-    if th.ndim != 1 or th.size < 3 or not np.isfinite(th).all():
-        raise ValueError(f"theta must be a finite 1-D series of >= 3 samples; got shape {th.shape}")
+    th = _lean(theta)
     b, a = _nms_filter(
         real("inv_omega_n", inv_omega_n, minimum=0, strict=True),
         real("fs", fs, minimum=0, strict=True),
     )
-    return _regressors(
-        np.ascontiguousarray(th),
-        _delay_steps(tau, fs),
-        1.0 / fs,
-        *b,
-        a[1],
-        a[2],
-        np.empty((th.size, 5)),
-    )
+    out = np.empty((th.size, 5))
+    _regressors(th, _delay_steps(tau, fs), 1.0 / fs, *b, a[1], a[2], out, True)
+    return out
+
+
+def _lean(theta: ArrayLike) -> FloatArray:
+    """Return theta as a contiguous float series, checked: 1-D, finite, >= 3 samples."""
+    th = np.ascontiguousarray(theta, dtype=float)
+    if th.ndim != 1 or th.size < 3 or not np.isfinite(th).all():
+        raise ValueError(f"theta must be a finite 1-D series of >= 3 samples; got shape {th.shape}")
+    return th
 
 
 @njit(cache=True)
-def _regressors(th, n, dt, b0, b1, b2, a1, a2, out):
-    """Compute :func:`pid_nms_regressors` in one pass, into ``out``.
+def _regressors(th, n, dt, b0, b1, b2, a1, a2, out, direct):
+    """Compute :func:`pid_nms_regressors` in one pass, into the columns of ``out``.
 
-    The delayed filters are scipy.signal.lfilter's direct form II transposed: the same
-    operations in the same order, so the same bits.
+    ``direct``: out's columns are theta, theta' and the three delayed ones; else the
+    three delayed ones only. The delayed filters are scipy.signal.lfilter's direct form
+    II transposed: the same operations in the same order, so the same bits.
     """
     m = th.size
-    out[0, 0], out[0, 1] = th[0], 0.0
-    out[1, 0], out[1, 1] = th[1], (th[1] - th[0]) / dt
+    rate = np.empty(m)
+    rate[0], rate[1] = 0.0, (th[1] - th[0]) / dt
     for k in range(2, m):
-        out[k, 0] = th[k]
-        out[k, 1] = (3.0 * th[k] - 4.0 * th[k - 1] + th[k - 2]) / (2.0 * dt)
+        rate[k] = (3.0 * th[k] - 4.0 * th[k - 1] + th[k - 2]) / (2.0 * dt)
     integral = np.empty(m)
     integral[0], acc = 0.0, 0.0
     for k in range(1, m):  # the trapezoid's running sum, then times dt (as np.cumsum)
         acc += 0.5 * (th[k] + th[k - 1])
         integral[k] = acc * dt
+    first = 0
+    if direct:
+        for k in range(m):
+            out[k, 0] = th[k]
+            out[k, 1] = rate[k]
+        first = 2
     s = np.zeros((3, 2))  # the three filters' states
     for k in range(m):
         j = k - n if k >= n else 0  # the delay; before it, the first sample
         for c in range(3):
-            x = th[j] if c == 0 else (integral[j] if c == 1 else out[j, 1])
+            x = th[j] if c == 0 else (integral[j] if c == 1 else rate[j])
             y = s[c, 0] + x * b0
             s[c, 0] = s[c, 1] + x * b1 - y * a1
             s[c, 1] = x * b2 - y * a2
-            out[k, 2 + c] = y
+            out[k, first + c] = y
     return out
 
 
@@ -239,16 +245,13 @@ class ControllerFit:
         return float(np.sqrt(max(self.cov[i, i] + self.cov[j, j] + 2 * self.cov[i, j], 0.0)))
 
 
-def _lagged(x: FloatArray, lag: int) -> FloatArray:
-    """Return x delayed by ``lag`` samples (the first ``lag`` repeat x[0])."""
-    return np.concatenate([np.full(lag, x[0]), x[:-lag]]) if lag else x
-
-
-def _lag_block(x: FloatArray, lags: Sequence[int]) -> FloatArray:
-    """Return the columns of x at each lag, shape (n, len(lags)) (none: (n, 0))."""
-    if not lags:
-        return np.empty((x.size, 0))
-    return np.stack([_lagged(x, lag) for lag in lags], axis=1)
+def _fill_lagged(dst: FloatArray, x: FloatArray, lag: int) -> None:
+    """Write x delayed by ``lag`` samples into ``dst`` (the first ``lag`` repeat x[0])."""
+    if lag:
+        dst[:lag] = x[0]
+        dst[lag:] = x[:-lag]
+    else:
+        dst[:] = x
 
 
 def _layout(
@@ -301,22 +304,34 @@ def _gram(
     no instrument columns.
     """
     gram, n_used, shape = None, 0, None
+    n_delay, dt = _delay_steps(tau, fs), 1.0 / fs
+    b, a = _nms_filter(
+        real("inv_omega_n", inv_omega_n, minimum=0, strict=True),
+        real("fs", fs, minimum=0, strict=True),
+    )
+    lags_th, lags_tq = lags if lags is not None else ([], [])
     for t, (th, tq) in enumerate(zip(theta_parts, torque_parts, strict=True)):
         if th.ndim != 2 or tq.ndim != 2 or th.shape[1] != tq.shape[1]:
             raise ValueError(f"trial {t}: theta and torque differ in length")
         if shape is not None and (len(th), len(tq)) != shape:
             raise ValueError(f"trial {t} has {(len(th), len(tq))} parts; trial 0 {shape}")
-        shape = (len(th), len(tq))
-        if th.shape[1] <= start + 10:
-            raise ValueError(
-                f"trial {t} has {th.shape[1]} samples; it needs more than {start + 10}"
-            )
+        shape = (p, q) = (len(th), len(tq))
+        m = th.shape[1]
+        if m <= start + 10:
+            raise ValueError(f"trial {t} has {m} samples; it needs more than {start + 10}")
         if not np.isfinite(tq).all():
             raise ValueError(f"trial {t}: the torque is not finite")
-        cols = [pid_nms_regressors(x, fs, tau, inv_omega_n) for x in th] + [tq.T]
-        if lags is not None:
-            cols += [_lag_block(x, lags[0]) for x in th] + [_lag_block(y, lags[1]) for y in tq]
-        w = np.concatenate(cols, axis=1)[start:]
+        # the columns, written in place: [X(theta_p)], [T_q], [Z(theta_p)], [Z(T_q)]
+        w = np.empty((m, 5 * p + q + p * len(lags_th) + q * len(lags_tq)), order="F")
+        for i, x in enumerate(th):
+            _regressors(_lean(x), n_delay, dt, *b, a[1], a[2], w[:, 5 * i : 5 * i + 5], True)
+        w[:, 5 * p : 5 * p + q] = tq.T
+        col = 5 * p + q
+        for x, lagset in [(x, lags_th) for x in th] + [(y, lags_tq) for y in tq]:
+            for lag in lagset:
+                _fill_lagged(w[:, col], x, lag)
+                col += 1
+        w = w[start:]
         w -= np.ones(len(w)) @ w / len(w)  # the trial's means (a BLAS product: fast)
         gram = w.T @ w if gram is None else gram + w.T @ w
         n_used += len(w)

@@ -28,12 +28,15 @@ from .controller import (
     GAINS,
     ControllerFit,
     FloatArray,
+    _delay_steps,
     _enough_instruments,
     _fit_cell,
     _gram,
     _layout,
+    _lean,
     _methods,
-    pid_nms_regressors,
+    _nms_filter,
+    _regressors,
 )
 from .delay_free import delay_free_gains
 from .linear import autocorrelation, cr_estimate
@@ -282,9 +285,10 @@ def scan_inv_omega_n(
     if not candidates:
         raise ValueError("give at least one candidate 1/wn")
     start, _, _ = _layout(fs, tau, discard_s, None, ())
+    n_delay = _delay_steps(tau, fs)
     if len(thetas) != len(torques) or not thetas:
         raise ValueError("give one torque series per lean series, at least one trial")
-    # one Gram matrix of [theta, theta', T, the three delayed columns of each candidate]:
+    # one Gram matrix of [theta, theta', the three delayed columns of each candidate, T]:
     # each candidate's OLS is a block of it (the same sums as fit_delayed_pid's)
     gram, n_used = None, 0
     for t, (theta, torque) in enumerate(zip(thetas, torques, strict=True)):
@@ -295,8 +299,14 @@ def scan_inv_omega_n(
             raise ValueError(f"trial {t} has {th.size} samples; it needs more than {start + 10}")
         if not np.isfinite(tq).all():
             raise ValueError(f"trial {t}: the torque is not finite")
-        regs = [pid_nms_regressors(th, fs, tau, g) for g in candidates]
-        w = np.concatenate([regs[0][:, :2], tq[:, None], *(r[:, 2:] for r in regs)], axis=1)
+        # [theta, theta', delayed(1st candidate), delayed(2nd), ..., T], written in place
+        w = np.empty((th.size, 3 + 3 * len(candidates)), order="F")  # column by column
+        lean = _lean(th)
+        for i, g in enumerate(candidates):
+            b, a = _nms_filter(g, fs)
+            cols = slice(0, 5) if i == 0 else slice(2 + 3 * i, 5 + 3 * i)
+            _regressors(lean, n_delay, 1.0 / fs, *b, a[1], a[2], w[:, cols], i == 0)
+        w[:, -1] = tq
         w = w[start:]
         w -= np.ones(len(w)) @ w / len(w)
         gram = w.T @ w if gram is None else gram + w.T @ w
@@ -304,8 +314,8 @@ def scan_inv_omega_n(
     k = len(GAINS)
     sds = np.empty(len(candidates))
     for i in range(len(candidates)):
-        idx = [0, 1, 3 + 3 * i, 4 + 3 * i, 5 + 3 * i]
-        xtx, xty, yty = gram[np.ix_(idx, idx)], gram[idx, 2], gram[2, 2]
+        idx = [0, 1, 2 + 3 * i, 3 + 3 * i, 4 + 3 * i]
+        xtx, xty, yty = gram[np.ix_(idx, idx)], gram[idx, -1], gram[-1, -1]
         if np.linalg.cond(xtx) > 1e14:
             raise ValueError("the design is singular: no sway to identify the controller from")
         beta = np.linalg.solve(xtx, xty)
