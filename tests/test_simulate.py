@@ -224,6 +224,30 @@ def test_a_result_depends_only_on_its_simulation_identity():
         np.testing.assert_array_equal(one.cov[0], whole.cov[i])
 
 
+def test_a_source_left_out_costs_nothing_and_changes_no_other():
+    """The three paths are independent: simulating n3 alone gives exactly the n3
+    responses of the full run, and zeros for the others."""
+    kwargs = dict(
+        keys=[(7, 0), (7, 1)],
+        stream="masani2014_sim",
+        seed=8,
+        dt=0.001,
+        duration=20.0,
+        transient=5.0,
+        differentiator=Differentiator(),
+        example_systems=[0, 1],
+        example_window=5.0,
+    )
+    systems, taus = _systems([CONFIGS[0]], 2), np.tile(TAUS, (2, 1))
+    full = simulate_batch(systems, taus, **kwargs)
+    alone = simulate_batch(systems, taus, sources=[False, False, True], **kwargs)
+    np.testing.assert_array_equal(alone.cov[:, :, 2, 2], full.cov[:, :, 2, 2])
+    np.testing.assert_array_equal(alone.examples[1][:, 2], full.examples[1][:, 2])
+    assert not alone.examples[1][:, :2].any() and not alone.cov[:, :, :2, :].any()
+    with pytest.raises(ValueError, match="three booleans"):
+        simulate_batch(systems, taus, sources=[True, False], **kwargs)
+
+
 def test_kernel_noise_is_a_stationary_unit_ou_process():
     xi = ou_innovations(make_rng(1, "ou"), 400_000)
     values = ou_from_innovations(xi, np.array([0.05, 0.01, 0.2]), 0.001)

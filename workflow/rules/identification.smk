@@ -64,6 +64,8 @@ rule identification_synthetic_identify:
         "benchmarks/identification/identify_{scatteritem}.tsv"
     wildcard_constraints:
         scatteritem=r"\d+-of-\d+",
+    # the study's long jobs first, when they and short ones (the HBEDB's) are ready together
+    priority: 1
     conda:
         QUIETSTANCE_ENV
     threads: 1

@@ -201,6 +201,7 @@ def simulate_batch(
     example_stride: int = 1,
     progress_every: float = 10.0,
     label: str = "simulation",
+    sources: Sequence[bool] | None = None,
 ) -> SimulationResult:
     """Simulate every system of the batch with each of its three unit noise sources.
 
@@ -237,6 +238,10 @@ def simulate_batch(
         Log progress every so many seconds of wall time.
     label : str, default "simulation"
         Name used in the progress log.
+    sources : sequence of bool, length 3, optional
+        Which unit sources (n1, n2, n3) to simulate; default all. A source left out has
+        zero responses (and costs nothing): give False only for a source whose
+        amplitude is 0 where the responses are used.
 
     Returns
     -------
@@ -300,6 +305,9 @@ def simulate_batch(
         name: np.asarray(getattr(systems, name), dtype=float)
         for name in ("h", "m", "inertia", "kp", "ki", "kd", "k", "b", "inv_omega_n")
     }
+    active = np.ones(3, dtype=np.bool_) if sources is None else np.array(sources, dtype=np.bool_)
+    if active.shape != (3,):
+        raise ValueError(f"sources must be three booleans (n1, n2, n3); got {sources!r}")
     started = time.perf_counter()
     last = started
     for bi in range(bsz):
@@ -351,6 +359,7 @@ def simulate_batch(
             sums,
             ex,
             max(1, int(example_stride)),
+            active,
         )
         count = n_steps - n_transient
         for i, j in ((1, 0), (2, 0), (2, 1)):

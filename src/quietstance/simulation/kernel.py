@@ -138,6 +138,7 @@ def _run_system(
     sums,
     examples,
     ex_stride,
+    active,
 ):  # pragma: no cover
     """Run one system with its three unit noise sources over every step (module doc).
 
@@ -145,7 +146,8 @@ def _run_system(
     xi (n_steps + 1, 3): row 0 the noises at step -1, then the innovations, so that
     n[k] = ou_a n[k-1] + ou_c xi[k] (ou_a = 0, ou_c = 1 passes given noise values
     through unchanged); gram (Q, 3, 3), sums (Q, 3) and examples (Q, 3, n_ex) are
-    accumulated in place.
+    accumulated in place. active (3,): the sources simulated; an inactive source's
+    responses stay zero (the paths are independent, so the others are unchanged).
     """
     kp, ki, kd, kk, bb, dn = gains[0], gains[1], gains[2], gains[3], gains[4], gains[5]
     mg, mgh, h, inertia = body[0], body[1], body[2], body[3]
@@ -170,6 +172,8 @@ def _run_system(
         slot = step % delay
         analysed = step >= n_transient
         for s in range(3):
+            if not active[s]:
+                continue
             nvp = nvp3[s]
             nv = ou_a[s] * nvp + ou_c[s] * xi[step + 1, s]
             nvp3[s] = nv

@@ -320,6 +320,8 @@ def record_subject(
         example_systems=list(range(n)),
         example_window=duration,
         example_stride=1,
+        # a source of zero amplitude (the identification's white design) is not simulated
+        sources=[float(subject[f"sd_{s}"]) != 0.0 for s in SOURCES],
     )
     sd = np.array([subject[f"sd_{s}"] for s in SOURCES])
     q_com, q_cop = list(QUANTITIES).index("com"), list(QUANTITIES).index("cop")
