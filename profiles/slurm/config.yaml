@@ -40,7 +40,7 @@ default-resources:
 set-resources:
   claims_judge: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   identification_synthetic_draw_cohort: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
-  identification_synthetic_identify: {mem_mb: 750, runtime: 6, cpus_per_task: 1}
+  identification_synthetic_identify: {mem_mb: 750, runtime: 5, cpus_per_task: 1}
   identification_synthetic_gather: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   identification_synthetic_summarise: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   identification_synthetic_plot_heatmaps: {mem_mb: 750, runtime: 5, cpus_per_task: 1}
@@ -59,14 +59,14 @@ set-resources:
   lee2021_scalar_summarise_fig2: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   lee2021_scalar_plot_fig2: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   masani2014_experiment_draw_cohort: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
-  masani2014_experiment_record: {mem_mb: 1000, runtime: 6, cpus_per_task: 1}
+  masani2014_experiment_record: {mem_mb: 1000, runtime: 5, cpus_per_task: 1}
   masani2014_experiment_measure: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   masani2014_experiment_summarise: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   masani2014_experiment_plot_fig2: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   masani2014_experiment_plot_fig3: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   masani2014_simulation_screen: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   masani2014_simulation_plan: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
-  masani2014_simulation_simulate: {mem_mb: 750, runtime: 11, cpus_per_task: 1}
+  masani2014_simulation_simulate: {mem_mb: 750, runtime: 7, cpus_per_task: 1}
   masani2014_simulation_gather: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   masani2014_simulation_simulate_examples: {mem_mb: 750, runtime: 5, cpus_per_task: 1}
   masani2014_simulation_measure: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
