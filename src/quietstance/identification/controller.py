@@ -370,11 +370,7 @@ def _fit_cell(
             ztz, ztx, zty = sz.T @ gram @ sz, sz.T @ gram @ sx, sz.T @ gram @ sy
             proj = np.linalg.lstsq(ztz, ztx, rcond=None)[0]  # (Z'Z)^-1 Z'X
             normal, rhs = ztx.T @ proj, proj.T @ zty
-        if np.linalg.cond(normal) > 1e14:
-            raise ValueError("the design is singular: no sway to identify the controller from")
-        beta = np.linalg.solve(normal, rhs)
-        rss = max(yty - 2.0 * float(beta @ xty) + float(beta @ xtx @ beta), 0.0)
-        sigma2 = rss / max(n_used - k - n_trials, 1)
+        beta, sigma2 = _solve(normal, rhs, xtx, xty, yty, n_used - k - n_trials)
         fits[m] = ControllerFit(
             gains={g: float(beta[i]) for i, g in enumerate(GAINS)},
             cov=sigma2 * np.linalg.inv(normal),
@@ -383,6 +379,22 @@ def _fit_cell(
             inv_omega_n=float(inv_omega_n),
         )
     return fits
+
+
+def _solve(
+    normal: FloatArray,
+    rhs: FloatArray,
+    xtx: FloatArray,
+    xty: FloatArray,
+    yty: float,
+    dof: int,
+) -> tuple[FloatArray, float]:
+    """Solve normal beta = rhs; return beta and the residual variance of y - X beta."""
+    if np.linalg.cond(normal) > 1e14:
+        raise ValueError("the design is singular: no sway to identify the controller from")
+    beta = np.linalg.solve(normal, rhs)
+    rss = max(yty - 2.0 * float(beta @ xty) + float(beta @ xtx @ beta), 0.0)
+    return beta, rss / max(dof, 1)
 
 
 def _methods(method: str) -> tuple[str, ...]:

@@ -37,6 +37,7 @@ from .controller import (
     _methods,
     _nms_filter,
     _regressors,
+    _solve,
 )
 from .delay_free import delay_free_gains
 from .linear import autocorrelation, cr_estimate
@@ -316,9 +317,6 @@ def scan_inv_omega_n(
     for i in range(len(candidates)):
         idx = [0, 1, 2 + 3 * i, 3 + 3 * i, 4 + 3 * i]
         xtx, xty, yty = gram[np.ix_(idx, idx)], gram[idx, -1], gram[-1, -1]
-        if np.linalg.cond(xtx) > 1e14:
-            raise ValueError("the design is singular: no sway to identify the controller from")
-        beta = np.linalg.solve(xtx, xty)
-        rss = max(yty - 2.0 * float(beta @ xty) + float(beta @ xtx @ beta), 0.0)
-        sds[i] = np.sqrt(rss / max(n_used - k - len(thetas), 1))
+        _, sigma2 = _solve(xtx, xty, xtx, xty, yty, n_used - k - len(thetas))
+        sds[i] = np.sqrt(sigma2)
     return float(candidates[int(np.argmin(sds))]), sds

@@ -1,6 +1,7 @@
 """What identification should find: each subject's true values, and how well sway tells them.
 
-Studies layer: imports :mod:`quietstance.identification.controller` and pandas.
+Studies layer: imports :mod:`quietstance.identification`, the Masani cohort's
+passive damping and pandas.
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ import pandas as pd
 from ...identification.controller import GAINS
 from ...identification.information import controller_information
 from ...models.body import STANDARD_GRAVITY
+from ..masani2014.experiment.cohort import passive_damping
 
 __all__ = ["identifiability", "true_values"]
 
@@ -47,8 +49,7 @@ def true_values(subject: Mapping[str, Any], b: float) -> dict[str, float]:
     205.0
     """
     k, kp, ki, kd = (float(subject[g]) for g in ("k", "kp", "ki", "kd"))
-    if "b" in subject and pd.notna(subject["b"]):  # a subject's own passive damping
-        b = float(subject["b"])
+    b = passive_damping(subject, b)
     return {
         "k_eff": k + kp,
         "b_eff": b + kd,

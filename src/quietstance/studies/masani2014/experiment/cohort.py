@@ -28,7 +28,7 @@ from ....rng import make_rng
 from ....screening import frequency_grid, screen
 from ....simulation import QUANTITIES, SOURCES, BatchSystems, simulate_batch
 
-__all__ = ["DEFAULT_BOUNDS", "draw_cohort", "record_subject"]
+__all__ = ["DEFAULT_BOUNDS", "draw_cohort", "passive_damping", "record_subject"]
 
 G = STANDARD_GRAVITY
 STREAM = "masani2014_sim"
@@ -217,6 +217,31 @@ def draw_cohort(
     return pd.DataFrame(rows)
 
 
+def passive_damping(subject: Mapping[str, Any], b: float) -> float:
+    """Return a subject's passive damping B: its own where its group draws one, else ``b``.
+
+    Parameters
+    ----------
+    subject : mapping
+        A cohort row; a group with ``gains.b`` gives its subjects a finite ``b`` column,
+        the others have none or NaN there (:func:`draw_cohort`).
+    b : float
+        Everyone's passive damping (N m s/rad).
+
+    Returns
+    -------
+    float
+        B (N m s/rad).
+
+    Examples
+    --------
+    >>> passive_damping({"b": 55.0}, 5.0), passive_damping({"b": float("nan")}, 5.0)
+    (55.0, 5.0)
+    """
+    own = subject.get("b")
+    return float(own) if own is not None and np.isfinite(own) else float(b)
+
+
 def record_subject(
     subject: Mapping[str, Any],
     *,
@@ -289,9 +314,7 @@ def record_subject(
     dt = 1.0 / fs
     n = int(n_trials)
     one = lambda v: np.full(n, float(v))  # noqa: E731
-    own_b = subject.get("b")  # a subject's own passive damping, where its group draws one
-    if own_b is not None and np.isfinite(own_b):
-        b = float(own_b)
+    b = passive_damping(subject, b)
     systems = BatchSystems(
         h=one(subject["true_h"]),
         m=one(subject["true_m"]),
