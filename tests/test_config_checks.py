@@ -85,6 +85,11 @@ def test_the_shipped_configs_pass_every_check(cfg):
         ),
         ("identification.fs", 120.0, ["identification.fs", "masani2014.simulation.tau"]),
         ("identification.variant", {"old": {"k": [750.0, 100.0]}}, ["identification.variant.old"]),
+        (
+            "identification.variant",
+            {"elderly": {"b": [55000.0, 10000.0]}},  # mN m s/rad for N m s/rad
+            ["identification.variant.elderly.b", "other units"],
+        ),
         ("identification.durations", [1.0, 300.0], ["identification.durations", "too short"]),
     ],
     ids=[
@@ -101,6 +106,7 @@ def test_the_shipped_configs_pass_every_check(cfg):
         "ident-default-off-grid",
         "ident-fs-tau",
         "ident-variant-group",
+        "ident-variant-damping-units",
         "ident-short-trial",
     ],
 )

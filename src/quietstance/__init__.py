@@ -232,7 +232,7 @@ Masani et al. 2014 (:mod:`quietstance.studies.masani2014`)
    studies.masani2014.simulation.plots.plot_sway                     -- example sway
    studies.masani2014.experiment.cohort.draw_cohort                  -- the synthetic cohort
    studies.masani2014.experiment.cohort.record_subject               -- its recordings
-   studies.masani2014.experiment.cohort.passive_damping              -- a subject's own B, or everyone's
+   studies.masani2014.experiment.cohort.passive_damping              -- a subject's passive B
    studies.masani2014.experiment.analysis.analyse_trial              -- Section 2.1.3
    studies.masani2014.experiment.analysis.analyse_recordings         -- a folder
    studies.masani2014.experiment.analysis.analyse_force_plate_trial  -- without a laser

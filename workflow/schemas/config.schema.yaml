@@ -1035,7 +1035,9 @@ properties:
           identification models, e.g. 68.8 N m s/rad in Pasma et al. 2017's default
           values). The neural Kd cannot be the one raised: with the 80-ms delay a larger
           Kd lowers the gain margin, and even 5 % more leaves no stable gains for the
-          smallest elderly subject within the screen's draws.
+          smallest elderly subject within the screen's draws. A group's mean b must lie in
+          0..500 N m s/rad (a config check: a unit slip would otherwise be blamed on the
+          screen's frequency grid).
         type: object
         additionalProperties:
           type: object

@@ -24,6 +24,11 @@ OUTPUT_FOLDERS = ("results", "logs", "benchmarks", ".snakemake")
 """The workflow's output folders, relative to its working directory."""
 
 
+MAX_PASSIVE_DAMPING = 500.0
+"""Largest mean passive damping a cohort variant may draw (N m s/rad): five times the
+largest intrinsic ankle damping reported for standing (about 100)."""
+
+
 def _check(func: Check) -> Check:
     """Register a check."""
     CHECKS.append(func)
@@ -403,6 +408,14 @@ def _identification(cfg: Mapping[str, Any], workdir: Path) -> Iterator[str]:
             "instruments (the lean at lags 3..tau fs, the torque at these lags) for its 5 "
             "gains: give more torque lags or a higher rate"
         )
+    for group, gains in ident["variant"].items():
+        mean_b = gains.get("b", [0.0])[0]
+        if not 0.0 <= mean_b <= MAX_PASSIVE_DAMPING:
+            yield (
+                f"config key '{where}.variant.{group}.b' has mean {mean_b}: a passive damping "
+                f"must lie in 0..{MAX_PASSIVE_DAMPING} N m s/rad (intrinsic ankle damping is "
+                "reported between about 1 and 100 N m s/rad; is it in other units?)"
+            )
     groups = cfg["masani2014"]["experiment"]["groups"]
     for group in ident["variant"]:
         if group not in groups:
