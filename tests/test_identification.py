@@ -385,3 +385,33 @@ def test_per_mgh_divides_estimates_by_the_analysis_body_and_truth_by_the_true_on
     np.testing.assert_allclose(out["error_pct"], 100 * (out["estimate"] / out["true"] - 1))
     with pytest.raises(ValueError, match="not in the cohort"):
         per_mgh(est, body.iloc[:1])
+
+
+@pytest.mark.parametrize("fs", [100.0, 1000.0])
+def test_the_numpy_zoh_and_ss2tf_are_scipy_signals_bits(fs):
+    """quietstance._lti (used so that no job imports scipy.signal) against SciPy itself:
+    the NMS filter over 1/wn = 0.02..0.5 s and random systems, value for value."""
+    from scipy.signal import cont2discrete
+    from scipy.signal import ss2tf as scipy_ss2tf
+
+    from quietstance._lti import ss2tf, zoh_tf
+
+    for inv_wn in np.linspace(0.02, 0.5, 49):
+        wn = 1.0 / inv_wn
+        tf = ([wn * wn], [1.0, 2.0 * wn, wn * wn])
+        ref = cont2discrete(tf, 1.0 / fs, method="zoh")
+        for mine, theirs in zip(zoh_tf(*tf, 1.0 / fs), ref[:2], strict=True):
+            np.testing.assert_array_equal(mine, theirs)
+    rng = np.random.default_rng(5)
+    for n in (1, 2, 3, 4):
+        a, b, c, d = (rng.normal(size=s) for s in ((n, n), (n, 1), (1, n), (1, 1)))
+        for mine, theirs in zip(ss2tf(a, b, c, d), scipy_ss2tf(a, b, c, d), strict=True):
+            np.testing.assert_array_equal(mine, theirs)
+        den, num = np.r_[1.0, rng.normal(size=n)], rng.normal(size=n)
+        ref = cont2discrete((num, den), 0.01, method="zoh")
+        for mine, theirs in zip(zoh_tf(num, den, 0.01), ref[:2], strict=True):
+            np.testing.assert_array_equal(mine, theirs)
+    with pytest.raises(ValueError, match="monic"):
+        zoh_tf([1.0, 0.0], [1.0, 1.0], 0.01)
+    with pytest.raises(ValueError, match="ss2tf"):
+        ss2tf(np.eye(2), np.ones((3, 1)), np.ones((1, 2)), [[0.0]])

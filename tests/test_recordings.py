@@ -56,7 +56,6 @@ def _record(cohort, sensors, duration=12.0, n_trials=1):
             noise_taus=[100.0, 100.0, 0.25],
             sensor_sd=sensors,
             seed=1,
-            differentiator=Differentiator(),
         )
         for _, s in cohort.iterrows()
     }
@@ -141,7 +140,6 @@ def test_a_groups_own_passive_damping_is_drawn_last_screened_and_simulated():
         noise_taus=[100.0, 100.0, 0.25],
         sensor_sd=NO_NOISE,
         seed=1,
-        differentiator=Differentiator(),
     )
     with_own = record_subject(subject, b=5.0, **kwargs)[0]
     as_everyone = record_subject(subject.drop("b"), b=float(subject["b"]), **kwargs)[0]
@@ -248,3 +246,34 @@ def test_parquet_and_csv_recordings_give_the_same_analysis(tmp_path):
     write_recordings(tmp_path / "pq", cohort, trials, fmt="parquet")
     a, b = _analyse(tmp_path / "csv")[1], _analyse(tmp_path / "pq")[1]
     pd.testing.assert_frame_equal(a, b, rtol=1e-12)
+
+
+def test_sensor_noise_keeps_its_stream_order_when_channels_are_noise_free():
+    """The channels draw cop_ap, f_ap, laser_d in that order from one stream per trial;
+    a noise-free channel adds nothing and a noise-free recording draws nothing, yet each
+    noisy channel's noise is the same draw as with every channel noisy."""
+    from quietstance.rng import make_rng
+
+    subject = _cohort().iloc[0]
+    kwargs = dict(
+        n_trials=1,
+        duration=3.0,
+        transient=1.0,
+        fs=200.0,
+        b=5.0,
+        tau=0.08,
+        noise_taus=[100.0, 100.0, 0.25],
+        seed=4,
+    )
+    clean = record_subject(subject, sensor_sd=NO_NOISE, **kwargs)[0]
+    all_noisy = record_subject(
+        subject, sensor_sd={"cop_ap": 5e-5, "f_ap": 0.02, "laser_d": 1e-5}, **kwargs
+    )[0]
+    laser_only = record_subject(
+        subject, sensor_sd={"cop_ap": 0.0, "f_ap": 0.0, "laser_d": 1e-5}, **kwargs
+    )[0]
+    z = make_rng(4, "sensors", str(subject["id"]), 0).standard_normal((3, len(clean)))
+    for i, (channel, sd) in enumerate((("cop_ap", 5e-5), ("f_ap", 0.02), ("laser_d", 1e-5))):
+        np.testing.assert_array_equal(all_noisy[channel], clean[channel] + sd * z[i])
+    np.testing.assert_array_equal(laser_only["laser_d"], all_noisy["laser_d"])
+    pd.testing.assert_frame_equal(laser_only[["cop_ap", "f_ap"]], clean[["cop_ap", "f_ap"]])

@@ -248,6 +248,31 @@ def test_a_source_left_out_costs_nothing_and_changes_no_other():
         simulate_batch(systems, taus, sources=[True, False], **kwargs)
 
 
+def test_without_rates_cop_and_com_are_the_same_bits_and_the_rest_is_nan():
+    """rates=False skips the differentiator: COP and COM (which never pass through it)
+    are bit-identical to the full run's; every rate quantity is NaN, not a silent 0."""
+    kwargs = dict(
+        keys=[(3, 0), (3, 1)],
+        stream="masani2014_sim",
+        seed=2,
+        dt=0.01,
+        duration=30.0,
+        transient=5.0,
+        example_systems=[0, 1],
+        example_window=30.0,
+    )
+    systems, taus = _systems(CONFIGS[:2]), np.tile(TAUS, (2, 1))
+    full = simulate_batch(systems, taus, differentiator=Differentiator(cutoff_hz=4.0), **kwargs)
+    raw = simulate_batch(systems, taus, differentiator=None, rates=False, **kwargs)
+    for q in ("cop", "com"):
+        i = list(QUANTITIES).index(q)
+        np.testing.assert_array_equal(raw.cov[:, i], full.cov[:, i])
+        np.testing.assert_array_equal(raw.examples[1][i], full.examples[1][i])
+    assert np.isnan(raw.cov[:, 2:]).all() and np.isnan(raw.examples[0][2:]).all()
+    with pytest.raises(ValueError, match="differentiator"):
+        simulate_batch(systems, taus, differentiator=None, **kwargs)
+
+
 def test_kernel_noise_is_a_stationary_unit_ou_process():
     xi = ou_innovations(make_rng(1, "ou"), 400_000)
     values = ou_from_innovations(xi, np.array([0.05, 0.01, 0.2]), 0.001)

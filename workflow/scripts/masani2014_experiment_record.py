@@ -7,7 +7,6 @@ from pathlib import Path
 import pandas as pd
 
 from quietstance.io import setup_logging
-from quietstance.posturography import Differentiator
 from quietstance.recordings import write_subjects, write_trials
 from quietstance.studies.masani2014.experiment.cohort import record_subject
 from quietstance.studies.masani2014.settings import LoopSettings
@@ -32,9 +31,6 @@ for done, (_, subject) in enumerate(cohort.iterrows(), start=1):
         noise_taus=p.noise_time_constants,
         sensor_sd=p.sensors,
         seed=p.seed,
-        # the raw signals do not depend on the differentiator (only the kernel's own
-        # covariances, unused here, do): the default keeps the rule free of that param
-        differentiator=Differentiator(),
         **loop.constants(),
     )
     write_trials(tmp, subject["id"], trials, fmt=protocol["format"])  # memory: one subject

@@ -57,9 +57,9 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 from numpy.typing import ArrayLike, NDArray
-from scipy.signal import cont2discrete
 
 from .._checks import integer, real
+from .._lti import zoh_tf
 
 __all__ = [
     "GAINS",
@@ -120,7 +120,7 @@ def nms_filter(inv_omega_n: float, fs: float) -> tuple[FloatArray, FloatArray]:
 def _nms_filter(inv_omega_n: float, fs: float) -> tuple[FloatArray, FloatArray]:
     """:func:`nms_filter`, cached."""
     wn = 1.0 / inv_omega_n
-    num, den, _ = cont2discrete(([wn * wn], [1.0, 2.0 * wn, wn * wn]), 1.0 / fs, method="zoh")
+    num, den = zoh_tf([wn * wn], [1.0, 2.0 * wn, wn * wn], 1.0 / fs)  # cont2discrete's bits
     b = np.asarray(num, dtype=float).ravel()
     b[np.abs(b) < 1e-15] = 0.0
     return b, np.asarray(den, dtype=float)

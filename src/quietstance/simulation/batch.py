@@ -195,13 +195,14 @@ def simulate_batch(
     dt: float,
     duration: float,
     transient: float,
-    differentiator: Differentiator,
+    differentiator: Differentiator | None,
     example_systems: Sequence[int] = (),
     example_window: float = 0.0,
     example_stride: int = 1,
     progress_every: float = 10.0,
     label: str = "simulation",
     sources: Sequence[bool] | None = None,
+    rates: bool = True,
 ) -> SimulationResult:
     """Simulate every system of the batch with each of its three unit noise sources.
 
@@ -226,8 +227,9 @@ def simulate_batch(
         Time step (s), > 0; ``tau / dt`` must be a positive integer.
     duration, transient : float
         Analysed window (> 0) and discarded initial transient (>= 0), in s.
-    differentiator : Differentiator
-        The derivative used for every velocity and derivative quantity.
+    differentiator : Differentiator or None
+        The derivative used for every velocity and derivative quantity (None only
+        with ``rates=False``).
     example_systems : sequence of int, default ()
         Batch positions whose series are kept.
     example_window : float, default 0
@@ -242,6 +244,9 @@ def simulate_batch(
         Which unit sources (n1, n2, n3) to simulate; default all. A source left out has
         zero responses (and costs nothing): give False only for a source whose
         amplitude is 0 where the responses are used.
+    rates : bool, default True
+        False: simulate COP and COM only (a recording's raw signals), in about half
+        the time; every other quantity's covariances and examples are NaN.
 
     Returns
     -------
@@ -294,7 +299,12 @@ def simulate_batch(
             raise ValueError(f"noise_taus must have shape {(bsz, 3)}; got {noise_taus.shape}")
     a_c, bu_c = _continuous_core(systems, filtered)
     phi, gam = _discretise(a_c, bu_c, dt)
-    sos = differentiator.sos(1.0 / dt)
+    if rates:
+        if differentiator is None:
+            raise ValueError("simulate_batch: give a differentiator for the rate quantities")
+        sos = differentiator.sos(1.0 / dt)
+    else:
+        sos = np.zeros((1, 6))  # not used: no quantity is differentiated
     q_count = len(QUANTITIES)
     cov = np.empty((bsz, q_count, 3, 3))
     n_ex = int(round(example_window / dt)) // max(1, example_stride)
@@ -360,12 +370,16 @@ def simulate_batch(
             ex,
             max(1, int(example_stride)),
             active,
+            bool(rates),
         )
         count = n_steps - n_transient
         for i, j in ((1, 0), (2, 0), (2, 1)):
             gram[:, i, j] = gram[:, j, i]
         mean = sums / count
         cov[bi] = gram / count - mean[:, :, None] * mean[:, None, :]
+        if not rates:
+            cov[bi, 2:] = np.nan
+            ex[2:] = np.nan
         if bi in wanted:
             examples[bi] = ex
         now = time.perf_counter()

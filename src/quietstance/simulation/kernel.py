@@ -1,6 +1,6 @@
 """The compiled kernel of the delayed-PID loop simulation, and its exact discretisation.
 
-Tools layer: imports NumPy, SciPy and Numba; knows no study. :mod:`.batch` drives it.
+Tools layer: imports NumPy, SciPy's linalg and Numba; knows no study. :mod:`.batch` drives it.
 
 The loop of :mod:`quietstance.models.pendulum_loop` is discretised exactly for inputs
 held over each step (zero-order hold):
@@ -30,9 +30,9 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numba import njit
 from scipy.linalg import expm
-from scipy.signal import ss2tf
 
 from .._checks import array, integer, real
+from .._lti import ss2tf
 
 if TYPE_CHECKING:
     from .batch import BatchSystems
@@ -139,6 +139,7 @@ def _run_system(
     examples,
     ex_stride,
     active,
+    rates,
 ):  # pragma: no cover
     """Run one system with its three unit noise sources over every step (module doc).
 
@@ -148,6 +149,8 @@ def _run_system(
     through unchanged); gram (Q, 3, 3), sums (Q, 3) and examples (Q, 3, n_ex) are
     accumulated in place. active (3,): the sources simulated; an inactive source's
     responses stay zero (the paths are independent, so the others are unchanged).
+    rates False: only COP and COM (quantities 0 and 1) are computed, without the
+    differentiator; the others stay zero (COP and COM do not depend on them).
     """
     kp, ki, kd, kk, bb, dn = gains[0], gains[1], gains[2], gains[3], gains[4], gains[5]
     mg, mgh, h, inertia = body[0], body[1], body[2], body[3]
@@ -166,6 +169,7 @@ def _run_system(
     sig = np.zeros(6)
     der = np.zeros(6)
     q = np.zeros((3, 12))
+    n_q = 12 if rates else 2
     inv_dt = 1.0 / dt
     n_ex = examples.shape[2]
     for step in range(n_steps):
@@ -209,8 +213,11 @@ def _run_system(
                 cz[s, c, 0] = nms_b[1] * cin - nms_a[1] * cout + cz[s, c, 1]
                 cz[s, c, 1] = nms_b[2] * cin - nms_a[2] * cout
                 sig[3 + c] = cout
+            if analysed and not rates:
+                q[s, 0] = torque / mg
+                q[s, 1] = h * theta
             # the differentiator on the six signals
-            for g in range(6):
+            for g in range(6 if rates else 0):
                 v = sig[g]
                 for sec in range(n_sec):
                     out = sos[sec, 0] * v + dz[s, g, sec, 0]
@@ -219,7 +226,7 @@ def _run_system(
                     v = out
                 der[g] = (v - dprev[s, g]) * inv_dt
                 dprev[s, g] = v
-            if analysed:
+            if analysed and rates:
                 q[s, 0] = torque / mg
                 q[s, 1] = h * theta
                 q[s, 2] = der[2] / mg
@@ -235,7 +242,7 @@ def _run_system(
             for i in range(n):
                 x[s, i] = xn[i]
         if analysed:
-            for qi in range(12):
+            for qi in range(n_q):
                 q0 = q[0, qi]
                 q1 = q[1, qi]
                 q2 = q[2, qi]
@@ -250,7 +257,7 @@ def _run_system(
                 gram[qi, 2, 2] += q2 * q2
             idx = step - n_transient
             if idx % ex_stride == 0 and idx // ex_stride < n_ex:
-                for qi in range(12):
+                for qi in range(n_q):
                     for s in range(3):
                         examples[qi, s, idx // ex_stride] = q[s, qi]
 

@@ -40,7 +40,6 @@ from ...identification.grid_fits import (
     scan_inv_omega_n,
 )
 from ...models.body import STANDARD_GRAVITY, anthropometry
-from ...posturography import Differentiator
 from ...rng import make_rng
 from ..masani2014.experiment.cohort import record_subject
 from .truth import true_values
@@ -138,7 +137,6 @@ def simulate_subject(
         noise_taus=taus,
         sensor_sd={"cop_ap": 0.0, "f_ap": 0.0, "laser_d": 0.0},
         seed=seed,
-        differentiator=Differentiator(cutoff_hz=min(10.0, 0.4 * fs)),
         g=float(loop["g"]),
         derivative_n=float(loop["derivative_n"]),
     )

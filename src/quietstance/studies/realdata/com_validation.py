@@ -22,7 +22,6 @@ import pandas as pd
 from scipy.signal import butter, sosfiltfilt
 
 from ...models.body import anthropometry
-from ...posturography import Differentiator
 from ..masani2014.experiment.analysis import COM_ESTIMATORS, estimate_com
 from ..masani2014.experiment.cohort import record_subject
 
@@ -164,7 +163,6 @@ def validate_com_estimators(
             noise_taus=noise_taus,
             sensor_sd=sensor_sd,
             seed=seed,
-            differentiator=Differentiator(),
             truth=True,
             **loop,
         )

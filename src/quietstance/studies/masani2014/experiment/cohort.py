@@ -23,7 +23,6 @@ import pandas as pd
 
 from ....models.body import STANDARD_GRAVITY, anthropometry
 from ....models.pendulum_loop import LoopGains
-from ....posturography import Differentiator
 from ....rng import make_rng
 from ....screening import frequency_grid, screen
 from ....simulation import QUANTITIES, SOURCES, BatchSystems, simulate_batch
@@ -254,7 +253,6 @@ def record_subject(
     noise_taus: Sequence[float],
     sensor_sd: Mapping[str, float],
     seed: int,
-    differentiator: Differentiator,
     g: float = G,
     derivative_n: float = np.inf,
     truth: bool = False,
@@ -285,8 +283,6 @@ def record_subject(
         White sensor-noise SDs: ``cop_ap`` (m), ``f_ap`` (N), ``laser_d`` (m).
     seed : int
         Root seed.
-    differentiator : Differentiator
-        The simulator's differentiator (the raw signals do not depend on it).
     g, derivative_n : float
         As in :func:`draw_cohort`.
     truth : bool, default False
@@ -307,7 +303,7 @@ def record_subject(
     >>> trials = record_subject(subject, n_trials=1, duration=2.0, transient=1.0, fs=1000.0,
     ...                         b=5.0, tau=0.08, noise_taus=[100.0, 100.0, 0.25],
     ...                         sensor_sd={"cop_ap": 5e-5, "f_ap": 0.02, "laser_d": 1e-5},
-    ...                         seed=1, differentiator=Differentiator())
+    ...                         seed=1)
     >>> trials[0].shape
     (2000, 4)
     """
@@ -339,7 +335,8 @@ def record_subject(
         dt=dt,
         duration=duration,
         transient=transient,
-        differentiator=differentiator,
+        differentiator=None,  # the raw signals differentiate nothing: COP and COM only
+        rates=False,
         example_systems=list(range(n)),
         example_window=duration,
         example_stride=1,
@@ -357,15 +354,20 @@ def record_subject(
         accel = (m * g * h * theta - torque) / inertia
         rng = make_rng(seed, "sensors", subject_id, trial)
         samples = theta.size
-        table = pd.DataFrame(
-            {
-                "time": np.arange(samples) / fs,
-                "cop_ap": torque / (m * g) + sensor_sd["cop_ap"] * rng.standard_normal(samples),
-                "f_ap": m * h * accel + sensor_sd["f_ap"] * rng.standard_normal(samples),
-                "laser_d": subject["laser_height"] * theta
-                + sensor_sd["laser_d"] * rng.standard_normal(samples),
-            }
-        )
+        clean = {
+            "cop_ap": torque / (m * g),
+            "f_ap": m * h * accel,
+            "laser_d": subject["laser_height"] * theta,
+        }
+        # the channels draw their noise in this order from one stream; the draws after
+        # the last noisy channel are skipped (a noise-free recording draws nothing)
+        noisy = [c for c in clean if sensor_sd[c] != 0.0]
+        last = list(clean).index(noisy[-1]) if noisy else -1
+        columns = {"time": np.arange(samples) / fs}
+        for i, (channel, signal) in enumerate(clean.items()):
+            z = rng.standard_normal(samples) if i <= last else None
+            columns[channel] = signal if channel not in noisy else signal + sensor_sd[channel] * z
+        table = pd.DataFrame(columns)
         if truth:
             table["com_true"] = h * theta
         trials.append(table)
