@@ -46,7 +46,7 @@ set-resources:
   identification_synthetic_plot_heatmaps: {mem_mb: 750, runtime: 5, cpus_per_task: 1}
   identification_synthetic_plot_scatter: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   identification_synthetic_plot_groups: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
-  identification_realdata_identify: {mem_mb: 750, runtime: 5, cpus_per_task: 1}
+  identification_realdata_identify: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   identification_realdata_plot: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   lee2021_dip_identify: {mem_mb: 1250, runtime: 5, cpus_per_task: 1}
   lee2021_dip_summarise: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
@@ -66,17 +66,17 @@ set-resources:
   masani2014_experiment_plot_fig3: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   masani2014_simulation_screen: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   masani2014_simulation_plan: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
-  masani2014_simulation_simulate: {mem_mb: 750, runtime: 7, cpus_per_task: 1}
+  masani2014_simulation_simulate: {mem_mb: 750, runtime: 6, cpus_per_task: 1}
   masani2014_simulation_gather: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   masani2014_simulation_simulate_examples: {mem_mb: 750, runtime: 5, cpus_per_task: 1}
   masani2014_simulation_measure: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   masani2014_simulation_summarise: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   masani2014_simulation_summarise_noise: {mem_mb: 750, runtime: 5, cpus_per_task: 1}
-  masani2014_simulation_plot_fig4: {mem_mb: 750, runtime: 5, cpus_per_task: 1}
+  masani2014_simulation_plot_fig4: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   masani2014_simulation_plot_fig5: {mem_mb: 750, runtime: 5, cpus_per_task: 1}
   masani2014_simulation_plot_screening: {mem_mb: 750, runtime: 5, cpus_per_task: 1}
-  masani2014_simulation_plot_sway: {mem_mb: 750, runtime: 5, cpus_per_task: 1}
-  masani2014_simulation_plot_sensitivity: {mem_mb: 750, runtime: 5, cpus_per_task: 1}
+  masani2014_simulation_plot_sway: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  masani2014_simulation_plot_sensitivity: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   masani2014_simulation_plot_noise_map: {mem_mb: 750, runtime: 5, cpus_per_task: 1}
   realdata_hbedb_measure: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   realdata_hbedb_gather: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
