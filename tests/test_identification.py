@@ -411,7 +411,11 @@ def test_the_numpy_zoh_and_ss2tf_are_scipy_signals_bits(fs):
         ref = cont2discrete((num, den), 0.01, method="zoh")
         for mine, theirs in zip(zoh_tf(num, den, 0.01), ref[:2], strict=True):
             np.testing.assert_array_equal(mine, theirs)
-    with pytest.raises(ValueError, match="monic"):
+    with pytest.raises(ValueError, match="strictly proper"):
         zoh_tf([1.0, 0.0], [1.0, 1.0], 0.01)
+    with pytest.raises(ValueError, match="strictly proper"):
+        zoh_tf([], [1.0, 1.0], 0.01)
+    with pytest.raises(ValueError, match="monic"):
+        zoh_tf([1.0], [2.0, 1.0], 0.01)
     with pytest.raises(ValueError, match="ss2tf"):
         ss2tf(np.eye(2), np.ones((3, 1)), np.ones((1, 2)), [[0.0]])

@@ -277,3 +277,9 @@ def test_sensor_noise_keeps_its_stream_order_when_channels_are_noise_free():
         np.testing.assert_array_equal(all_noisy[channel], clean[channel] + sd * z[i])
     np.testing.assert_array_equal(laser_only["laser_d"], all_noisy["laser_d"])
     pd.testing.assert_frame_equal(laser_only[["cop_ap", "f_ap"]], clean[["cop_ap", "f_ap"]])
+    gap = record_subject(  # a noise-free channel between two noisy ones
+        subject, sensor_sd={"cop_ap": 5e-5, "f_ap": 0.0, "laser_d": 1e-5}, **kwargs
+    )[0]
+    np.testing.assert_array_equal(gap["cop_ap"], all_noisy["cop_ap"])
+    np.testing.assert_array_equal(gap["f_ap"], clean["f_ap"])
+    np.testing.assert_array_equal(gap["laser_d"], all_noisy["laser_d"])

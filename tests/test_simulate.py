@@ -271,6 +271,8 @@ def test_without_rates_cop_and_com_are_the_same_bits_and_the_rest_is_nan():
     assert np.isnan(raw.cov[:, 2:]).all() and np.isnan(raw.examples[0][2:]).all()
     with pytest.raises(ValueError, match="differentiator"):
         simulate_batch(systems, taus, differentiator=None, **kwargs)
+    with pytest.raises(ValueError, match="rates must be True or False"):
+        simulate_batch(systems, taus, differentiator=None, rates="False", **kwargs)
 
 
 def test_kernel_noise_is_a_stationary_unit_ou_process():

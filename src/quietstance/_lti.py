@@ -47,7 +47,7 @@ def ss2tf(a: ArrayLike, b: ArrayLike, c: ArrayLike, d: ArrayLike) -> tuple[Float
     Examples
     --------
     >>> num, den = ss2tf([[-2, -1], [1, 0]], [[1], [0]], [[1, 2]], [[1]])
-    >>> num.tolist(), den.tolist()
+    >>> np.round(num, 12).tolist(), np.round(den, 12).tolist()  # (s^2+3s+3)/(s+1)^2
     ([[1.0, 3.0, 3.0]], [1.0, 2.0, 1.0])
     """
     a, b, c, d = (np.atleast_2d(np.asarray(x, dtype=float)) for x in (a, b, c, d))
@@ -66,7 +66,8 @@ def ss2tf(a: ArrayLike, b: ArrayLike, c: ArrayLike, d: ArrayLike) -> tuple[Float
 def zoh_tf(num: ArrayLike, den: ArrayLike, dt: float) -> tuple[FloatArray, FloatArray]:
     """Discretise a strictly proper transfer function with a zero-order hold.
 
-    ``scipy.signal.cont2discrete((num, den), dt, method="zoh")[:2]`` for a monic
+    ``scipy.signal.cont2discrete((num, den), dt, method="zoh")[:2]`` for a strictly
+    proper numerator without leading zeros (SciPy would trim them) and a monic
     denominator: the controllable canonical form (``tf2ss``), then
     Phi = e^{A dt}, Gamma = the upper right block of e^{[A B; 0 0] dt}, then
     :func:`ss2tf`.
@@ -95,10 +96,12 @@ def zoh_tf(num: ArrayLike, den: ArrayLike, dt: float) -> tuple[FloatArray, Float
     """
     num = np.atleast_1d(np.asarray(num, dtype=float))
     den = np.atleast_1d(np.asarray(den, dtype=float))
-    if num.ndim != 1 or den.ndim != 1 or den.size < 2 or den[0] != 1.0 or num.size >= den.size:
+    if den.ndim != 1 or den.size < 2 or den[0] != 1.0 or not np.isfinite(den).all():
+        raise ValueError(f"zoh_tf: the denominator must be monic, finite, 1-D; got {den.tolist()}")
+    if num.ndim != 1 or not 0 < num.size < den.size or num[0] == 0 or not np.isfinite(num).all():
         raise ValueError(
-            "zoh_tf: give a strictly proper numerator and a monic denominator (1-D); "
-            f"got {num.tolist()} / {den.tolist()}"
+            "zoh_tf: the numerator must be strictly proper (fewer coefficients than the "
+            f"denominator), finite, 1-D, without a leading zero; got {num.tolist()}"
         )
     if not dt > 0:
         raise ValueError(f"zoh_tf: dt must be > 0; got {dt}")

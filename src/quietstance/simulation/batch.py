@@ -165,10 +165,11 @@ class SimulationResult:
     cov : ndarray, shape (B, Q, 3, 3)
         ``cov[b, q, i, j]``: covariance (mean removed, over the analysed window) of
         quantity ``QUANTITIES[q]`` between the responses of system b to unit-variance
-        sources i and j, in the quantity's SI unit squared.
+        sources i and j, in the quantity's SI unit squared (NaN for the rate
+        quantities of a ``rates=False`` simulation).
     examples : dict of int to ndarray, shape (Q, 3, n)
         For each example system (by batch position): every quantity's response to each
-        unit source over the example window.
+        unit source over the example window (NaN as ``cov``).
     example_time : ndarray, shape (n,)
         Times of the example samples (s) from the start of the analysed window.
 
@@ -257,7 +258,8 @@ def simulate_batch(
     ------
     ValueError
         If ``tau / dt`` is not a positive integer, the lengths are not positive, the
-        batch mixes derivative forms, or the noise arguments do not match the batch.
+        batch mixes derivative forms, the noise arguments do not match the batch,
+        ``rates`` is not a bool, or no differentiator is given for the rates.
 
     Examples
     --------
@@ -299,6 +301,8 @@ def simulate_batch(
             raise ValueError(f"noise_taus must have shape {(bsz, 3)}; got {noise_taus.shape}")
     a_c, bu_c = _continuous_core(systems, filtered)
     phi, gam = _discretise(a_c, bu_c, dt)
+    if not isinstance(rates, (bool, np.bool_)):
+        raise ValueError(f"simulate_batch: rates must be True or False; got {rates!r}")
     if rates:
         if differentiator is None:
             raise ValueError("simulate_batch: give a differentiator for the rate quantities")
