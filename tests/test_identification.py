@@ -419,3 +419,45 @@ def test_the_numpy_zoh_and_ss2tf_are_scipy_signals_bits(fs):
         zoh_tf([1.0], [2.0, 1.0], 0.01)
     with pytest.raises(ValueError, match="ss2tf"):
         ss2tf(np.eye(2), np.ones((3, 1)), np.ones((1, 2)), [[0.0]])
+
+
+def test_the_variant_and_group_rows_refuse_mismatched_inputs():
+    """changed_subjects needs the same subjects in order; group_estimates a row at the
+    default sensor noise (a grid without that cell would compare nothing silently)."""
+    from quietstance.studies.identification.synthetic import changed_subjects
+    from quietstance.studies.identification.tables import group_estimates
+
+    d = pd.DataFrame(
+        {"id": ["Y1", "E1"], "k": 600.0, "kp": 100.0, "ki": 50.0, "kd": 200.0, "inv_omega_n": 0.1}
+    )
+    assert changed_subjects(d, d).empty
+    assert changed_subjects(d, d.assign(b=[np.nan, 55.0]))["id"].tolist() == ["E1"]
+    with pytest.raises(ValueError, match="same subjects"):
+        changed_subjects(d, d.iloc[::-1])
+    est = pd.DataFrame(
+        {
+            "laser_sd_m": [1e-4],
+            "cop_sd_m": [0.0],
+            "duration_s": [300.0],
+            "cohort": ["default"],
+            "id": ["Y1"],
+        }
+    )
+    with pytest.raises(ValueError, match="default sensor noise"):
+        group_estimates(est, {"default": d, "variant": d}, {"laser_d": 1e-5, "cop_ap": 5e-5})
+
+
+def test_model_1_ignores_each_trials_mean_lean():
+    """Each trial's mean is removed (a person leans forward by a different amount in
+    each trial): adding 0.02 rad, ten times the sway, to one of two trials changes
+    neither the single fit nor the grid's, by CR or OLS."""
+    rng = np.random.default_rng(8)
+    trials = [_delay_free_loop(20_200, rng)[200:] for _ in range(2)]
+    leaning = [trials[0] + 0.02, trials[1]]
+    for how in ("cr", "ols"):
+        ref = fit_delay_free(trials, FS, 520.0, 58.0, method=how)
+        np.testing.assert_allclose(
+            fit_delay_free(leaning, FS, 520.0, 58.0, method=how), ref, rtol=1e-6
+        )
+        grid = fit_delay_free_grid([t[None] for t in leaning], [[1.0]], FS, 520.0, 58.0, method=how)
+        np.testing.assert_allclose(grid[0], ref, rtol=1e-6)

@@ -388,8 +388,8 @@
   rules: [identification_synthetic_draw_cohort, identification_synthetic_identify, identification_synthetic_summarise, identification_synthetic_plot_groups]
   compute:
     - quietstance.studies.masani2014.experiment.cohort.draw_cohort
+    - quietstance.studies.identification.tables.group_estimates
     - quietstance.studies.identification.tables.group_comparison
-    - quietstance.studies.identification.tables.per_mgh
   plot: quietstance.studies.identification.plots.plot_groups
   outputs:
     - results/identification/figures/groups.png

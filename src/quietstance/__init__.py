@@ -268,6 +268,7 @@ Identification from sway (:mod:`quietstance.studies.identification`)
 .. autosummary::
 
    studies.identification.synthetic.simulate_subject      -- a subject's sway, no sensor noise
+   studies.identification.synthetic.changed_subjects      -- the variant's new controllers
    studies.identification.synthetic.identify_trials       -- both models, both estimators
    studies.identification.synthetic.identify_grid         -- the same over a sensor-noise grid
    studies.identification.synthetic.identify_subject      -- over designs, lengths, sensor noise
@@ -277,6 +278,7 @@ Identification from sway (:mod:`quietstance.studies.identification`)
    studies.identification.tables.delay_free_bias          -- model 1's own bias
    studies.identification.tables.identifiability_summary  -- over subjects
    studies.identification.tables.group_comparison         -- young vs elderly, with the truth
+   studies.identification.tables.group_estimates          -- the rows it tests, both cohorts
    studies.identification.tables.per_mgh                  -- the sums over each m g h
    studies.identification.realdata.identify_hbedb         -- the HBEDB's subjects
    studies.identification.realdata.normalised_summary     -- over m g h

@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 
 from quietstance.io import setup_logging, write_table
-from quietstance.studies.identification.synthetic import identify_subject
+from quietstance.studies.identification.synthetic import changed_subjects, identify_subject
 from quietstance.studies.identification.truth import identifiability
 from quietstance.studies.masani2014.settings import LoopSettings
 
@@ -34,9 +34,7 @@ common = {
     "default_sensors": s["default_sensors"],
     "designs": s["designs"],
 }
-gains = ["k", "kp", "ki", "kd", "inv_omega_n"]
-own_b = variant["b"].notna() if "b" in variant else False  # a group's own passive damping
-changed = variant[(variant[gains] != default[gains]).any(axis=1) | own_b]
+changed = changed_subjects(default, variant)
 mine = [i for i in range(len(default)) if i % chunks == item - 1]
 mine_variant = [i for i in range(len(changed)) if i % chunks == item - 1]
 started = time.perf_counter()

@@ -66,6 +66,18 @@ def delay_free_gains(a_d: ArrayLike, mgh: float, inertia: float, dt: float) -> t
     return float(k[0, 0]), float(k[0, 1])
 
 
+def _states(parts: np.ndarray, fs: float, start: int) -> np.ndarray:
+    """Return one trial's states, mean removed: columns theta_p, theta'_p of each part.
+
+    ``parts`` (n_parts, n): lean parts (rad); theta' is the backward difference times
+    fs (0 at the first sample); the first ``start`` samples are left out.
+    """
+    rate = np.concatenate([np.zeros((len(parts), 1)), np.diff(parts, axis=1)], axis=1) * fs
+    trial = np.stack([parts, rate], axis=-1)  # (parts, n, 2)
+    trial = np.concatenate(list(trial), axis=1)[start:]  # (n, 2 parts)
+    return trial - trial.mean(axis=0)
+
+
 def fit_delay_free(
     thetas: Sequence[ArrayLike],
     fs: float,
@@ -123,13 +135,7 @@ def fit_delay_free(
     lengths = {np.asarray(t).size for t in thetas}
     if len(lengths) != 1:
         raise ValueError(f"model 1 needs trials of one length; got lengths {sorted(lengths)}")
-    z = []
-    for theta in thetas:
-        th = np.asarray(theta, dtype=float)
-        rate = np.concatenate([[0.0], np.diff(th)]) * fs
-        trial = np.column_stack([th, rate])[start:]
-        z.append(trial - trial.mean(axis=0))
-    z_arr = np.stack(z)
+    z_arr = np.stack([_states(np.asarray(t, dtype=float)[None], fs, start) for t in thetas])
     if method == "ols":
         a_d = ols_estimate(z_arr)
     else:

@@ -39,7 +39,7 @@ from .controller import (
     _regressors,
     _solve,
 )
-from .delay_free import delay_free_gains
+from .delay_free import _states, delay_free_gains
 from .linear import autocorrelation, cr_estimate
 
 __all__ = ["fit_delay_free_grid", "fit_delayed_pid_grid", "scan_inv_omega_n"]
@@ -211,13 +211,7 @@ def fit_delay_free_grid(
     shapes = {t.shape for t in parts}
     if len(shapes) != 1:
         raise ValueError(f"model 1 needs trials of one length and parts; got {sorted(shapes)}")
-    z = []
-    for th in parts:
-        rate = np.concatenate([np.zeros((len(th), 1)), np.diff(th, axis=1)], axis=1) * fs
-        trial = np.stack([th, rate], axis=-1).reshape(len(th), -1, 2)  # (parts, n, 2)
-        trial = np.concatenate(list(trial), axis=1)[start:]  # (n, 2 parts): theta_p, rate_p
-        z.append(trial - trial.mean(axis=0))
-    z_arr = np.stack(z)
+    z_arr = np.stack([_states(th, fs, start) for th in parts])  # (trials, n, 2 parts)
     n_parts = len(parts[0])
     cells = _weights(weights, n_parts, "lean")
     r = s0 = s1 = None

@@ -47,6 +47,7 @@ from .truth import true_values
 __all__ = [
     "DESIGNS",
     "QUANTITIES",
+    "changed_subjects",
     "identify_grid",
     "identify_subject",
     "identify_trials",
@@ -64,6 +65,45 @@ QUANTITIES = {
 2's five gains and the two sums."""
 
 G = STANDARD_GRAVITY
+
+
+def changed_subjects(default: pd.DataFrame, variant: pd.DataFrame) -> pd.DataFrame:
+    """Return the variant cohort's subjects whose controller differs from the default's.
+
+    The two cohorts are drawn from one seed, subject by subject: a row differs where a
+    gain or 1/wn differs, or where its group draws its own passive damping ``b``.
+    Only these need identifying again.
+
+    Parameters
+    ----------
+    default, variant : DataFrame
+        The two cohort tables (:func:`quietstance.studies.masani2014.experiment.
+        cohort.draw_cohort`), the same subjects in the same order.
+
+    Returns
+    -------
+    DataFrame
+        The changed rows of ``variant``.
+
+    Raises
+    ------
+    ValueError
+        If the tables do not hold the same subjects in the same order.
+
+    Examples
+    --------
+    >>> d = pd.DataFrame({"id": ["Y1", "E1"], "k": 600.0, "kp": 100.0, "ki": 50.0,
+    ...                   "kd": 200.0, "inv_omega_n": 0.1})
+    >>> changed_subjects(d, d.assign(k=[600.0, 750.0]))["id"].tolist()
+    ['E1']
+    """
+    if list(default["id"]) != list(variant["id"]):
+        raise ValueError("the default and variant cohorts must hold the same subjects in order")
+    gains = ["k", "kp", "ki", "kd", "inv_omega_n"]
+    differs = (variant[gains].to_numpy() != default[gains].to_numpy()).any(axis=1)
+    if "b" in variant:  # a group's own passive damping
+        differs |= variant["b"].notna().to_numpy()
+    return variant[differs]
 
 
 def simulate_subject(

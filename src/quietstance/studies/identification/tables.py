@@ -6,7 +6,7 @@ pandas.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 import pandas as pd
@@ -19,6 +19,7 @@ __all__ = [
     "delay_free_bias",
     "error_summary",
     "group_comparison",
+    "group_estimates",
     "identifiability_summary",
     "per_mgh",
 ]
@@ -245,3 +246,78 @@ def per_mgh(estimates: pd.DataFrame, cohort: pd.DataFrame) -> pd.DataFrame:
     if "error_pct" in rows:
         rows["error_pct"] = 100.0 * (rows["estimate"] / rows["true"] - 1.0)
     return rows.reset_index(drop=True)
+
+
+def group_estimates(
+    estimates: pd.DataFrame,
+    cohorts: Mapping[str, pd.DataFrame],
+    default_sensors: Mapping[str, float],
+) -> pd.DataFrame:
+    """Return the rows the group comparison tests: both cohorts, raw and over m g h.
+
+    At the default sensor noise and the longest trials. The variant cohort is the
+    default one with its changed subjects' rows (``cohort == "variant"``, identified
+    only for them) in place of theirs; then each cohort's stiffness and damping sums
+    over each subject's m g h (:func:`per_mgh`) are appended.
+
+    Parameters
+    ----------
+    estimates : DataFrame
+        The gathered rows of
+        :func:`quietstance.studies.identification.synthetic.identify_subject`, with a
+        ``cohort`` column ("default" or "variant").
+    cohorts : mapping of str to DataFrame
+        The "default" and "variant" cohort tables (for :func:`per_mgh`).
+    default_sensors : mapping
+        ``laser_d`` and ``cop_ap``: the sensor-noise cell compared (m).
+
+    Returns
+    -------
+    DataFrame
+        Input rows for :func:`group_comparison`.
+
+    Raises
+    ------
+    ValueError
+        If no row is at the default sensor noise, or a subject is missing from its
+        cohort table.
+
+    Examples
+    --------
+    >>> row = dict(design="white", duration_s=300.0, laser_sd_m=0.0, cop_sd_m=0.0,
+    ...            method=2, estimator="OLS", quantity="k_plus_kp", estimate=700.0,
+    ...            se=7.0, true=690.0)
+    >>> est = pd.DataFrame([row | {"cohort": "default", "id": i} for i in ("Y1", "Y2")]
+    ...                    + [row | {"cohort": "variant", "id": "Y2", "estimate": 800.0}])
+    >>> body = pd.DataFrame({"id": ["Y1", "Y2"], "mass": 70.0, "height": 1.75,
+    ...                      "true_m": 68.0, "true_h": 0.91})
+    >>> out = group_estimates(est, {"default": body, "variant": body},
+    ...                       {"laser_d": 0.0, "cop_ap": 0.0})
+    >>> out.groupby(["cohort", "quantity"])["estimate"].sum().round(3).tolist()
+    [1400.0, 2.308, 1500.0, 2.473]
+    """
+    cell = (
+        (estimates["laser_sd_m"] == default_sensors["laser_d"])
+        & (estimates["cop_sd_m"] == default_sensors["cop_ap"])
+        & (estimates["duration_s"] == estimates["duration_s"].max())
+    )
+    here = estimates[cell]
+    if here.empty:
+        raise ValueError(
+            f"no estimate at the default sensor noise {dict(default_sensors)} and the "
+            "longest trials"
+        )
+    base = here[here["cohort"] == "default"]
+    changed = here[here["cohort"] == "variant"]
+    variant = pd.concat(
+        [base[~base["id"].isin(changed["id"])].assign(cohort="variant"), changed],
+        ignore_index=True,
+    )
+    return pd.concat(
+        [base, variant]
+        + [
+            per_mgh(t[t["cohort"] == name], cohorts[name])
+            for name, t in (("default", base), ("variant", variant))
+        ],
+        ignore_index=True,
+    )

@@ -359,14 +359,14 @@ def record_subject(
             "f_ap": m * h * accel,
             "laser_d": subject["laser_height"] * theta,
         }
-        # the channels draw their noise in this order from one stream; the draws after
-        # the last noisy channel are skipped (a noise-free recording draws nothing)
-        noisy = [c for c in clean if sensor_sd[c] != 0.0]
-        last = list(clean).index(noisy[-1]) if noisy else -1
+        # the channels draw their noise in this order from one stream, up to the last
+        # noisy one (a noise-free recording draws nothing); a noise-free channel adds none
+        draws = max((i + 1 for i, c in enumerate(clean) if sensor_sd[c] != 0.0), default=0)
         columns = {"time": np.arange(samples) / fs}
         for i, (channel, signal) in enumerate(clean.items()):
-            z = rng.standard_normal(samples) if i <= last else None
-            columns[channel] = signal if channel not in noisy else signal + sensor_sd[channel] * z
+            z = rng.standard_normal(samples) if i < draws else None
+            noise_sd = sensor_sd[channel]
+            columns[channel] = signal if noise_sd == 0.0 else signal + noise_sd * z
         table = pd.DataFrame(columns)
         if truth:
             table["com_true"] = h * theta
