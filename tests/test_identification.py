@@ -461,3 +461,36 @@ def test_model_1_ignores_each_trials_mean_lean():
         )
         grid = fit_delay_free_grid([t[None] for t in leaning], [[1.0]], FS, 520.0, 58.0, method=how)
         np.testing.assert_allclose(grid[0], ref, rtol=1e-6)
+
+
+def test_the_hbedb_figure_draws_every_reference_label():
+    """Each published value's label is drawn: at the line's right edge in axes
+    coordinates (a data x at the edge fell outside the autoscaled limits and Matplotlib
+    clipped the label away)."""
+    from matplotlib.text import Annotation
+
+    from quietstance.studies.identification.plots import plot_realdata
+
+    t = pd.DataFrame(
+        [
+            dict(subject=s, group="Young", method=m, estimator=e, quantity=q, normalised=v)
+            for s in ("1", "2")
+            for m, q, v in (
+                (1, "k_eff", 1.1),
+                (1, "b_eff", 0.1),
+                (2, "k_plus_kp", 1.0),
+                (2, "b_plus_kd", -4.0),
+            )
+            for e in ("OLS", "CR")
+        ]
+    )
+    refs = [
+        {"kind": "stiffness", "value": 1.47, "source": "perturbed K"},
+        {"kind": "damping", "value": 0.885, "source": "perturbed B"},
+    ]
+    fig = plot_realdata(t, refs)
+    renderer = fig.canvas.get_renderer()
+    fig.draw(renderer)
+    labels = [a for ax in fig.axes for a in ax.texts if isinstance(a, Annotation)]
+    assert sorted(a.get_text() for a in labels) == ["perturbed B", "perturbed K"]
+    assert all(a._check_xy(renderer) for a in labels)  # Matplotlib's own clip test

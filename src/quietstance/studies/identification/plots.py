@@ -327,13 +327,15 @@ def plot_realdata(table: pd.DataFrame, references: Sequence[Mapping[str, object]
         for ref in references:
             if ref["kind"] == kind:
                 ax.axhline(float(ref["value"]), ls=":", lw=1, color="0.3")
-                ax.annotate(
-                    str(ref["source"]),
-                    (len(subjects) - 0.5, float(ref["value"])),
+                ax.annotate(  # at the right edge (a data x there would be clipped),
+                    str(ref["source"]),  # under the line: the estimates sit at or above m g h
+                    (0.99, float(ref["value"])),
+                    xycoords=("axes fraction", "data"),
                     ha="right",
-                    va="bottom",
+                    va="top",
                     fontsize=6,
                     color="0.3",
+                    bbox={"fc": "white", "ec": "none", "alpha": 0.8, "pad": 0.5},
                 )
         groups = table.drop_duplicates("subject").set_index("subject")["group"]
         ax.set_xticks(range(len(subjects)), [f"{s}\n{groups[s]}" for s in subjects], fontsize=7)
