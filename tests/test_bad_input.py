@@ -68,13 +68,31 @@ def _problems(cfg, workdir=None) -> list[str]:
         ("masani2014.experiment.groups.young.gains.kd", [float("nan"), 40.0]),
         ("masani2014.simulation.tau", float("inf")),
         ("lee2021.dip.sigma_eta", float("nan")),
-        ("masani2014.experiment.sensors.cop_ap", float("inf")),
+        ("masani2014.experiment.sensors.f_ap", float("inf")),
     ],
     ids=["noise-sd", "alpha", "gain-mean", "tau-inf", "sigma-eta", "sensor"],
 )
 def test_every_number_in_config_is_finite(key, value):
     problems = _problems(_edit(key, value))
     assert any(f"'{key}" in p and "finite" in p for p in problems), problems
+
+
+@pytest.mark.parametrize(
+    "key",
+    [
+        "identification.sensors.laser_d",
+        "identification.default_sensors.laser_d",
+        "masani2014.experiment.sensors.cop_ap",
+    ],
+)
+def test_a_sensor_noise_sd_in_other_units_is_refused(key):
+    """10 um written as 10: a noise SD of metres is a unit slip, not a sensor."""
+    value = [0.0, 10.0] if key.endswith("sensors.laser_d") and "default" not in key else 10.0
+    cfg = _edit(key, value)
+    if key == "identification.sensors.laser_d":
+        cfg["identification"]["default_sensors"]["laser_d"] = 0.0
+    problems = _problems(cfg)
+    assert any(f"'{key}" in p and "maximum of 0.01" in p for p in problems), problems
 
 
 @pytest.mark.parametrize(

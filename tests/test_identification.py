@@ -419,6 +419,8 @@ def test_the_numpy_zoh_and_ss2tf_are_scipy_signals_bits(fs):
         zoh_tf([1.0], [2.0, 1.0], 0.01)
     with pytest.raises(ValueError, match="ss2tf"):
         ss2tf(np.eye(2), np.ones((3, 1)), np.ones((1, 2)), [[0.0]])
+    with pytest.raises(ValueError, match="finite"):
+        ss2tf([[np.nan]], [[1.0]], [[1.0]], [[0.0]])
 
 
 def test_the_variant_and_group_rows_refuse_mismatched_inputs():

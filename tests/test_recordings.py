@@ -283,3 +283,16 @@ def test_sensor_noise_keeps_its_stream_order_when_channels_are_noise_free():
     np.testing.assert_array_equal(gap["cop_ap"], all_noisy["cop_ap"])
     np.testing.assert_array_equal(gap["f_ap"], clean["f_ap"])
     np.testing.assert_array_equal(gap["laser_d"], all_noisy["laser_d"])
+
+
+@pytest.mark.parametrize(
+    ("sensors", "message"),
+    [
+        ({"cop_ap": float("nan"), "f_ap": 0.0, "laser_d": 0.0}, "cop_ap.*finite"),
+        ({"cop_ap": 0.0, "f_ap": 0.0, "laser_d": -1e-5}, "laser_d.*>= 0"),
+        ({"cop_ap": 0.0, "laser_d": 0.0}, "f_ap.*missing"),
+    ],
+)
+def test_a_bad_sensor_noise_sd_is_refused_naming_the_channel(sensors, message):
+    with pytest.raises(ValueError, match=message):
+        _record(_cohort().iloc[:1], sensors, duration=1.0)

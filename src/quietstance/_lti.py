@@ -57,6 +57,8 @@ def ss2tf(a: ArrayLike, b: ArrayLike, c: ArrayLike, d: ArrayLike) -> tuple[Float
             f"ss2tf: give a (n, n), b (n, 1), c (1, n), d (1, 1); got {a.shape}, {b.shape}, "
             f"{c.shape}, {d.shape}"
         )
+    if not all(np.isfinite(x).all() for x in (a, b, c, d)):
+        raise ValueError("ss2tf: the state-space matrices must be finite")
     den = np.poly(a)
     num = np.empty((1, n + 1))
     num[0] = np.poly(a - np.dot(b, np.atleast_2d(c[0, :]))) + (d[0] - 1) * den

@@ -450,9 +450,9 @@ properties:
             additionalProperties: false
             required: [cop_ap, f_ap, laser_d]
             properties:
-              cop_ap: {description: "COP noise SD (m); not from the paper (see above).", type: number, minimum: 0, default: 5.0e-5}
+              cop_ap: {description: "COP noise SD (m); not from the paper (see above); at most 0.01 m (above, a unit slip: um or mm given as m).", type: number, minimum: 0, maximum: 0.01, default: 5.0e-5}
               f_ap: {description: "Horizontal force noise SD (N); not from the paper (see above).", type: number, minimum: 0, default: 0.02}
-              laser_d: {description: "Laser displacement noise SD (m); not from the paper (see above).", type: number, minimum: 0, default: 1.0e-5}
+              laser_d: {description: "Laser displacement noise SD (m); not from the paper (see above); at most 0.01 m (above, a unit slip).", type: number, minimum: 0, maximum: 0.01, default: 1.0e-5}
           analysis:
             description: The analysis of Section 2.1.3.
             type: object
@@ -962,16 +962,16 @@ properties:
         additionalProperties: false
         required: [laser_d, cop_ap]
         properties:
-          laser_d: {description: "Laser displacement noise SDs (m); not from the paper.", type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 0}, default: [0.0, 1.0e-5, 1.0e-4]}
-          cop_ap: {description: "COP noise SDs (m); not from the paper.", type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 0}, default: [0.0, 5.0e-5, 5.0e-4]}
+          laser_d: {description: "Laser displacement noise SDs (m); not from the paper. At most 0.01 m: a sway of millimetres under centimetres of noise is a unit slip (um or mm given as m).", type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 0, maximum: 0.01}, default: [0.0, 1.0e-5, 1.0e-4]}
+          cop_ap: {description: "COP noise SDs (m); not from the paper. At most 0.01 m (a unit slip above).", type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 0, maximum: 0.01}, default: [0.0, 5.0e-5, 5.0e-4]}
       default_sensors:
         description: "The grid cell of the headline numbers, the scatter and the group tests, where 1/wn is chosen; each a value of its grid; not from the paper."
         type: object
         additionalProperties: false
         required: [laser_d, cop_ap]
         properties:
-          laser_d: {description: "Laser noise SD (m); not from the paper.", type: number, minimum: 0, default: 1.0e-5}
-          cop_ap: {description: "COP noise SD (m); not from the paper.", type: number, minimum: 0, default: 5.0e-5}
+          laser_d: {description: "Laser noise SD (m); not from the paper; at most 0.01 m.", type: number, minimum: 0, maximum: 0.01, default: 1.0e-5}
+          cop_ap: {description: "COP noise SD (m); not from the paper; at most 0.01 m.", type: number, minimum: 0, maximum: 0.01, default: 5.0e-5}
         default: {laser_d: 1.0e-5, cop_ap: 5.0e-5}
       method1:
         description: Model 1's CR(m) (Lee et al., Eq. 9).

@@ -21,6 +21,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from ...._checks import real
 from ....models.body import STANDARD_GRAVITY, anthropometry
 from ....models.pendulum_loop import LoopGains
 from ....rng import make_rng
@@ -311,6 +312,11 @@ def record_subject(
     n = int(n_trials)
     one = lambda v: np.full(n, float(v))  # noqa: E731
     b = passive_damping(subject, b)
+    missing = sorted({"cop_ap", "f_ap", "laser_d"} - set(sensor_sd))
+    if missing:
+        raise ValueError(f"sensor_sd needs an SD for each channel; {missing} missing")
+    for channel in ("cop_ap", "f_ap", "laser_d"):
+        real(f"sensor_sd['{channel}']", sensor_sd[channel], minimum=0)
     systems = BatchSystems(
         h=one(subject["true_h"]),
         m=one(subject["true_m"]),
