@@ -2,6 +2,28 @@
 # paper's section, in workflow/schemas/config.schema.yaml; config/README.md explains
 # each block. Edit a value and rerun `snakemake -j2`: only the rules it feeds rerun.
 
+loop:
+  # The delayed-PID inverted-pendulum loop (Masani et al. 2014, Fig. 1, Appendix 2),
+  # shared by the Masani simulation and experiment, the real-data COM validation and
+  # the identification study.
+  g: 9.81
+  b: 5.0
+  tau: 0.08
+  derivative:
+    form: ideal
+    filter_n: 100.0
+  screening:
+    phase_margin_deg: 5.0
+    gain_margin_db: 2.0
+    gain_margin_reading: upper
+    omega_min: 0.001
+    omega_max: 300.0
+    points_per_decade: 500
+
+plot:
+  # Figure style of every study; a study's own plot block may override dpi.
+  dpi: 200
+
 lee2021:
   scalar:
     # Lee, Zhang & Hogan, "Numerical Simulation: Scalar Dynamic System", Eq. (14).
@@ -27,7 +49,6 @@ lee2021:
       n_trials_values: [1, 2, 3, 5, 10, 20]
       m_fixed: 5
     plot:
-      dpi: 200
       fig1_clip_quantile: 0.95
   dip:
     # Lee, Zhang & Hogan, "Numerical Simulation: Balance Model", Tables 1-2, Figs. 4-5.
@@ -46,8 +67,6 @@ lee2021:
     m: 10
     yw_max_order: 10
     figures: {fig4: case1, fig5: case2}
-    plot:
-      dpi: 200
 
 posturography:
   # The one differentiator of every derivative in both Masani studies.
@@ -63,25 +82,12 @@ masani2014:
       - {name: average, h: 0.846, m: 59.2, inertia: 55.2}
       - {name: largest, h: 0.896, m: 68.8, inertia: 69.0}
       - {name: smallest, h: 0.797, m: 49.6, inertia: 41.3}
-    g: 9.81
-    b: 5.0
-    tau: 0.08
     grid:
       kp: [0, 100, 200, 300, 400, 500]
       ki: [0, 100, 200, 300]
       kd: [0, 100, 200, 300]
       k: [0, 100, 200, 300, 400, 500, 600, 700, 800, 900, 1000]
       inv_omega_n: [0.1, 0.15, 0.2]
-    derivative:
-      form: ideal
-      filter_n: 100.0
-    screening:
-      phase_margin_deg: 5.0
-      gain_margin_db: 2.0
-      gain_margin_reading: upper
-      omega_min: 0.001
-      omega_max: 300.0
-      points_per_decade: 500
     noise:
       time_constants:
         n1: [5.0, 100.0, 200.0]
@@ -114,8 +120,6 @@ masani2014:
     plausibility:
       max_excursion_m: 0.125
       exclude: false
-    plot:
-      dpi: 200
   experiment:
     # Masani et al. 2014, Section 2.1: rebuilt on a synthetic cohort measured by
     # simulated sensors (source: synthetic), or run on real recordings (source: a folder).
@@ -184,8 +188,6 @@ masani2014:
       cop_range_m: [1.0e-5, 0.2]
       laser_range_m: [1.0e-6, 0.2]
       f_ap_per_weight_max: 0.1
-    plot:
-      dpi: 200
 
 realdata:
   # Real recordings: Masani et al.'s analysis on the Human Balance Evaluation Database
@@ -209,16 +211,12 @@ realdata:
       f_ap_per_weight_max: 0.1
       f_z_per_weight: [0.5, 1.5]
     chunks: 2
-    plot:
-      dpi: 200
   com_validation:
     subjects_per_group: 5
     n_trials: 2
     duration: 60.0
     rates: [1000.0, 100.0]
     seed: 20160101
-    plot:
-      dpi: 200
 
 identification:
   # The bridge between the papers (in neither): each synthetic subject's controller
@@ -249,5 +247,3 @@ identification:
     - {kind: stiffness, value: 1.47, source: "K + Kp, perturbed (Pasma et al. 2017)"}
     - {kind: damping, value: 0.885, source: "B + Kd, perturbed (Pasma et al. 2017)"}
   chunks: 2
-  plot:
-    dpi: 200

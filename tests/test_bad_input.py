@@ -66,7 +66,7 @@ def _problems(cfg, workdir=None) -> list[str]:
         ("masani2014.simulation.noise.sd.n1", float("nan")),
         ("masani2014.simulation.stats.alpha", float("nan")),
         ("masani2014.experiment.groups.young.gains.kd", [float("nan"), 40.0]),
-        ("masani2014.simulation.tau", float("inf")),
+        ("loop.tau", float("inf")),
         ("lee2021.dip.sigma_eta", float("nan")),
         ("masani2014.experiment.sensors.f_ap", float("inf")),
     ],

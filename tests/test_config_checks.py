@@ -45,7 +45,7 @@ def test_the_shipped_configs_pass_every_check(cfg):
     ("path", "value", "keys"),
     [
         ("lee2021.scalar.n_samples", 12, ["lee2021.scalar.n_samples", "fig1.m_values"]),
-        ("masani2014.simulation.run.dt", 0.003, ["run.dt", "masani2014.simulation.tau"]),
+        ("masani2014.simulation.run.dt", 0.003, ["run.dt", "loop.tau"]),
         (
             "masani2014.simulation.noise.time_constants.n3",
             [0.025],
@@ -83,7 +83,7 @@ def test_the_shipped_configs_pass_every_check(cfg):
             {"laser_d": 2.0e-5, "cop_ap": 5.0e-5},
             ["identification.default_sensors.laser_d", "identification.sensors.laser_d"],
         ),
-        ("identification.fs", 120.0, ["identification.fs", "masani2014.simulation.tau"]),
+        ("identification.fs", 120.0, ["identification.fs", "loop.tau"]),
         ("identification.variant", {"old": {"k": [750.0, 100.0]}}, ["identification.variant.old"]),
         (
             "identification.variant",
@@ -154,9 +154,9 @@ def test_plain_sorts_keys_so_that_reordered_configs_are_equal():
 
 def test_settings_round_trip_through_plain_params():
     sim = FULL["masani2014"]["simulation"]
-    loop = LoopSettings.from_config(sim)
+    loop = LoopSettings.from_config(FULL["loop"])
     run = RunSettings.from_config(sim, FULL["posturography"]["differentiator"])
-    scr = ScreenSettings.from_config(sim["screening"])
+    scr = ScreenSettings.from_config(FULL["loop"]["screening"])
     for settings in (loop, run, scr):
         params = settings.params()
         assert list(params) == sorted(params)

@@ -150,7 +150,7 @@ def test_both_com_estimators_are_exact_for_a_pendulum_multisine():
 def test_com_estimators_on_the_synthetic_lab_track_the_truth():
     cfg = small_config()["masani2014"]
     groups = {g: {**v, "n": 2, "n_female": 1} for g, v in cfg["experiment"]["groups"].items()}
-    screening = {**cfg["simulation"]["screening"], "gain_margin_reading": "upper"}
+    screening = {**small_config()["loop"]["screening"], "gain_margin_reading": "upper"}
     cohort = draw_cohort(groups, cfg["experiment"]["body"], screening, 4, b=5.0, tau=0.08)
     table = validate_com_estimators(
         cohort,

@@ -381,7 +381,7 @@ def test_nothing_to_do_after_a_full_run(small_run):
             },
         ),
         (
-            lambda c: c["lee2021"]["scalar"]["plot"].update(dpi=72),
+            lambda c: c["lee2021"]["scalar"].setdefault("plot", {}).update(dpi=72),
             {"lee2021_scalar_plot_fig1", "lee2021_scalar_plot_fig2", "all"},
         ),
         (
@@ -408,7 +408,7 @@ def test_nothing_to_do_after_a_full_run(small_run):
             },
         ),
         (
-            lambda c: c["lee2021"]["dip"]["plot"].update(dpi=72),
+            lambda c: c["lee2021"]["dip"].setdefault("plot", {}).update(dpi=72),
             {"lee2021_dip_plot_fig4", "lee2021_dip_plot_fig5", "all"},
         ),
         (
@@ -424,7 +424,7 @@ def test_nothing_to_do_after_a_full_run(small_run):
             },
         ),
         (
-            lambda c: c["masani2014"]["simulation"]["plot"].update(dpi=72),
+            lambda c: c["masani2014"]["simulation"].setdefault("plot", {}).update(dpi=72),
             {
                 "masani2014_simulation_plot_fig4",
                 "masani2014_simulation_plot_fig5",
@@ -436,7 +436,7 @@ def test_nothing_to_do_after_a_full_run(small_run):
             },
         ),
         (
-            lambda c: c["masani2014"]["experiment"]["plot"].update(dpi=72),
+            lambda c: c["masani2014"]["experiment"].setdefault("plot", {}).update(dpi=72),
             {"masani2014_experiment_plot_fig2", "masani2014_experiment_plot_fig3", "all"},
         ),
         (
@@ -511,7 +511,7 @@ def result_mtimes(workdir: Path) -> dict[str, int]:
             re.compile(r"results/(lee2021/scalar/(tables/fig2_|figures/fig2\.)|claims\.)"),
         ),
         (
-            lambda c: c["masani2014"]["experiment"]["plot"].update(dpi=72),
+            lambda c: c["masani2014"]["experiment"].setdefault("plot", {}).update(dpi=72),
             {"masani2014_experiment_plot_fig2", "masani2014_experiment_plot_fig3", "all"},
             re.compile(r"results/masani2014/experiment/figures/[^/]+\.(png|pdf)$"),
         ),

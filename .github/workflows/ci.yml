@@ -9,9 +9,13 @@ concurrency:
   group: ci-${{ github.workflow }}-${{ github.ref }}
   cancel-in-progress: true
 
+# Three jobs. `install` builds the pinned environment once (the README's install
+# command) and caches the venv under the hash of its pins; `tests` and `reproduce`
+# restore it and run side by side. tests/test_ci.py runs every `run:` step of this file
+# in a fresh clone, so a step that cannot work fails the test suite.
 jobs:
-  lint:
-    name: format and lint
+  install:
+    name: install (the README's pinned environment, cached once)
     runs-on: ubuntu-latest
     timeout-minutes: 20
     steps:
@@ -19,39 +23,18 @@ jobs:
       - uses: actions/setup-python@v6
         with:
           python-version: "3.11"
-          cache: pip
-          cache-dependency-path: envs/requirements.txt
-      - name: Install (the README's pinned environment)
-        run: python -m pip install -r envs/requirements.txt -e .
-      - name: Format check
-        run: |
-          snakefmt --check .
-          ruff format --check .
-      - name: Lint
-        run: |
-          snakemake --lint
-          ruff check .
+      - id: cache
+        uses: actions/cache@v4
+        with:
+          path: .venv
+          key: venv-${{ runner.os }}-py311-${{ hashFiles('envs/requirements.txt', 'pyproject.toml') }}
+      - name: Install
+        if: steps.cache.outputs.cache-hit != 'true'
+        run: python3.11 -m venv .venv && .venv/bin/pip install -r envs/requirements.txt -e .
 
   tests:
-    name: tests
-    needs: lint
-    runs-on: ubuntu-latest
-    timeout-minutes: 60
-    steps:
-      - uses: actions/checkout@v5
-      - uses: actions/setup-python@v6
-        with:
-          python-version: "3.11"
-          cache: pip
-          cache-dependency-path: envs/requirements.txt
-      - name: Install (the README's pinned environment)
-        run: python -m pip install -r envs/requirements.txt -e .
-      - name: Tests (unit, doctests, workflow, SLURM)
-        run: pytest
-
-  reproduce:
-    name: small-config reproduction, report and artifacts
-    needs: tests
+    name: tests (unit, doctests, workflow, quality gates, docs)
+    needs: install
     runs-on: ubuntu-latest
     timeout-minutes: 30
     steps:
@@ -59,22 +42,48 @@ jobs:
       - uses: actions/setup-python@v6
         with:
           python-version: "3.11"
-          cache: pip
-          cache-dependency-path: envs/requirements.txt
-      - name: Install (the README's pinned environment)
-        run: python -m pip install -r envs/requirements.txt -e .
-      - name: Small-config reproduction
-        run: |
-          mkdir -p ci-run/config
-          cp tests/data/small_config.yaml ci-run/config/config.yaml
-          snakemake -s Snakefile -d ci-run -j2
-          snakemake -s Snakefile -d ci-run --report "$PWD/ci-run/report.zip"
-      - name: Upload figures, claims and report
+      - uses: actions/cache/restore@v4
+        with:
+          path: .venv
+          key: venv-${{ runner.os }}-py311-${{ hashFiles('envs/requirements.txt', 'pyproject.toml') }}
+          fail-on-cache-miss: true
+      # ruff, snakefmt, snakemake --lint and actionlint run here, as tests: once
+      - name: Tests
+        run: .venv/bin/pytest
+
+  reproduce:
+    name: full reproduction (default config), report, docs and artifacts
+    needs: install
+    runs-on: ubuntu-latest
+    timeout-minutes: 45
+    steps:
+      - uses: actions/checkout@v5
+      - uses: actions/setup-python@v6
+        with:
+          python-version: "3.11"
+      - uses: actions/cache/restore@v4
+        with:
+          path: .venv
+          key: venv-${{ runner.os }}-py311-${{ hashFiles('envs/requirements.txt', 'pyproject.toml') }}
+          fail-on-cache-miss: true
+      - name: Full reproduction (config/config.yaml, the README's command 1)
+        run: .venv/bin/snakemake -j2
+      - name: HTML report
+        if: always()
+        run: .venv/bin/snakemake --report results/report.html
+      - name: Per-rule time and memory
+        if: always()
+        run: .venv/bin/python bench/rule_resources.py > results/rule_resources.md
+      - name: Upload figures, tables, claims, report and per-rule table
+        if: always()
         uses: actions/upload-artifact@v6
         with:
           name: reproduction
           path: |
-            ci-run/results/**/figures/*.png
-            ci-run/results/claims.md
-            ci-run/results/claims.csv
-            ci-run/report.zip
+            results/**/figures/*.png
+            results/**/figures/*.pdf
+            results/**/tables/*.csv
+            results/claims.md
+            results/claims.csv
+            results/report.html
+            results/rule_resources.md

@@ -1,5 +1,27 @@
 # A small but complete configuration for the workflow tests: every key of the full
 # reproduction, with grids cut down so that the whole workflow runs in seconds.
+loop:
+  # The delayed-PID inverted-pendulum loop (Masani et al. 2014, Fig. 1, Appendix 2),
+  # shared by the Masani simulation and experiment, the real-data COM validation and
+  # the identification study.
+  g: 9.81
+  b: 5.0
+  tau: 0.08
+  derivative:
+    form: ideal
+    filter_n: 100.0
+  screening:
+    phase_margin_deg: 5.0
+    gain_margin_db: 2.0
+    gain_margin_reading: upper
+    omega_min: 0.001
+    omega_max: 300.0
+    points_per_decade: 200
+
+plot:
+  # Figure style of every study; a study's own plot block may override dpi.
+  dpi: 60
+
 lee2021:
   scalar:
     seed: 7
@@ -23,7 +45,6 @@ lee2021:
       n_trials_values: [1, 3]
       m_fixed: 2
     plot:
-      dpi: 60
       fig1_clip_quantile: 0.9
   dip:
     seed: 3
@@ -41,8 +62,6 @@ lee2021:
     m: 5
     yw_max_order: 3
     figures: {fig4: case1, fig5: case2}
-    plot:
-      dpi: 60
 posturography:
   differentiator:
     cutoff_hz: 10.0
@@ -53,25 +72,12 @@ masani2014:
     pendulums:
       - {name: average, h: 0.846, m: 59.2, inertia: 55.2}
       - {name: smallest, h: 0.797, m: 49.6, inertia: 41.3}
-    g: 9.81
-    b: 5.0
-    tau: 0.08
     grid:
       kp: [0, 100, 200]
       ki: [0, 100]
       kd: [100, 200]
       k: [500, 600, 700]
       inv_omega_n: [0.1]
-    derivative:
-      form: ideal
-      filter_n: 100.0
-    screening:
-      phase_margin_deg: 5.0
-      gain_margin_db: 2.0
-      gain_margin_reading: upper
-      omega_min: 0.001
-      omega_max: 300.0
-      points_per_decade: 200
     noise:
       time_constants:
         n1: [5.0, 100.0]
@@ -102,8 +108,6 @@ masani2014:
     plausibility:
       max_excursion_m: 0.125
       exclude: false
-    plot:
-      dpi: 60
   experiment:
     source: synthetic
     seed: 5
@@ -170,8 +174,6 @@ masani2014:
       cop_range_m: [1.0e-5, 0.2]
       laser_range_m: [1.0e-6, 0.2]
       f_ap_per_weight_max: 0.1
-    plot:
-      dpi: 60
 
 realdata:
   # Real recordings: Masani et al.'s analysis on the Human Balance Evaluation Database
@@ -195,16 +197,12 @@ realdata:
       f_ap_per_weight_max: 0.1
       f_z_per_weight: [0.5, 1.5]
     chunks: 2
-    plot:
-      dpi: 60
   com_validation:
     subjects_per_group: 1
     n_trials: 2
     duration: 15.0
     rates: [1000.0, 100.0]
     seed: 20160101
-    plot:
-      dpi: 60
 
 identification:
   seed: 3
@@ -230,5 +228,3 @@ identification:
   references:
     - {kind: stiffness, value: 1.0, source: "m g h"}
   chunks: 2
-  plot:
-    dpi: 60

@@ -3,7 +3,6 @@
 
 rule claims_judge:
     input:
-        spec=os.path.join(workflow.basedir, CLAIMS_SPEC),
         tables=claims_tables,
     output:
         csv="results/claims.csv",
@@ -16,5 +15,7 @@ rule claims_judge:
         "benchmarks/claims_judge.tsv"
     conda:
         QUIETSTANCE_ENV
+    params:
+        claims=CLAIMS,
     script:
         "../scripts/claims_judge.py"

@@ -18,6 +18,9 @@ from quietstance.recordings import RecordingError, trial_files
 from quietstance.recordings.hbedb import open_hbedb
 from quietstance.studies.config import ConfigError, plain, validate
 from quietstance.studies.lee2021.settings import DipCaseSettings, ScalarSettings
+from quietstance.studies.masani2014.simulation.map_claims import (
+    MAP_CLAIMS as NOISE_MAP_CLAIM_IDS,
+)
 from quietstance.studies.masani2014.settings import (
     LoopSettings,
     RunSettings,
@@ -26,13 +29,15 @@ from quietstance.studies.masani2014.settings import (
 )
 
 QUIETSTANCE_ENV = "../../envs/quietstance.yaml"
+# LibYAML's parser where PyYAML has it (the schema and the claims spec in 0.1 s, not 1 s)
+SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 SCHEMA = os.path.join(workflow.basedir, "workflow/schemas/config.schema.yaml")
 
 
 def validate_config(cfg):
     """Validate the config (schema, then cross-key checks); stop, naming the key."""
     with open(SCHEMA) as fh:
-        schema = yaml.safe_load(fh)
+        schema = yaml.load(fh, Loader=SAFE_LOADER)
     try:
         validate(cfg, schema, workdir=os.getcwd())  # the -d working directory
     except ConfigError as exc:
@@ -41,25 +46,38 @@ def validate_config(cfg):
 
 validate_config(config)
 
+# The loop shared by four studies (config key `loop`), as plain params.
+LOOP = LoopSettings.from_config(config["loop"])
+SCREEN = ScreenSettings.from_config(config["loop"]["screening"])
+GAIN_MARGIN_READING = config["loop"]["screening"]["gain_margin_reading"]
+
 LEE_SCALAR = config["lee2021"]["scalar"]
 LEE_SCALAR_SETTINGS = ScalarSettings.from_config(LEE_SCALAR)
 MASANI_SIM = config["masani2014"]["simulation"]
-MASANI_LOOP = LoopSettings.from_config(MASANI_SIM)
 MASANI_RUN = RunSettings.from_config(
     MASANI_SIM, config["posturography"]["differentiator"]
 )
-MASANI_SCREEN = ScreenSettings.from_config(MASANI_SIM["screening"])
 MASANI_NOISE_SD = noise_sd(MASANI_SIM["noise"])
 DIFFERENTIATOR = plain(config["posturography"]["differentiator"])
 
-CLAIMS_SPEC = "workflow/claims/claims.yaml"
+
+def dpi(block):
+    """A study's figure resolution: its own plot.dpi, else the top-level plot.dpi."""
+    return int(block.get("plot", {}).get("dpi", config["plot"]["dpi"]))
+
+
+# The claims spec, read once at parse time. Rules receive the entries they judge as
+# params (not the file as an input: an input path outside the working directory would
+# be absolute and a moved checkout would rerun them); editing an entry reruns exactly
+# the rules that judge it.
+with open(os.path.join(workflow.basedir, "workflow/claims/claims.yaml")) as fh:
+    CLAIMS = plain(yaml.load(fh, Loader=SAFE_LOADER))
+MAP_CLAIMS = [c for c in CLAIMS if c["id"] in NOISE_MAP_CLAIM_IDS]
 
 
 def claims_tables(wildcards):
     """The result tables that the claims spec reads."""
-    with open(os.path.join(workflow.basedir, CLAIMS_SPEC)) as fh:
-        spec = yaml.safe_load(fh)
-    return sorted({entry["ours"]["table"] for entry in spec if entry.get("ours")})
+    return sorted({entry["ours"]["table"] for entry in CLAIMS if entry.get("ours")})
 
 
 # The Masani experiment's recordings: the synthetic recorder's folder, or the user's.

@@ -7,6 +7,20 @@
 
 IDENT = config["identification"]
 IDENT_DIR = "results/identification"
+IDENTIFY_KEYS = (
+    "seed",
+    "fs",
+    "n_trials",
+    "durations",
+    "transient",
+    "designs",
+    "white_sd_n3",
+    "sensors",
+    "default_sensors",
+    "method1",
+    "method2",
+    "identifiable_se",
+)
 
 
 scattergather:
@@ -43,9 +57,8 @@ rule identification_synthetic_draw_cohort:
         variant=plain(IDENT["variant"]),
         body=plain(MASANI_EXP["body"]),
         bounds=plain(MASANI_EXP["bounds"]),
-        loop=MASANI_LOOP.params(),
-        screening=MASANI_SCREEN.params()
-        | {"gain_margin_reading": MASANI_SIM["screening"]["gain_margin_reading"]},
+        loop=LOOP.params(),
+        screening=SCREEN.params() | {"gain_margin_reading": GAIN_MARGIN_READING},
         seed=int(MASANI_EXP["seed"]),
     script:
         "../scripts/identification_synthetic_draw_cohort.py"
@@ -70,8 +83,10 @@ rule identification_synthetic_identify:
         QUIETSTANCE_ENV
     threads: 1
     params:
-        study=plain({k: v for k, v in IDENT.items() if k not in ("plot", "chunks")}),
-        loop=MASANI_LOOP.params(),
+        # the keys this rule reads, and no others (the variant's gains are
+        # draw_cohort's, the group size summarise's, the references realdata_plot's)
+        study=plain({k: IDENT[k] for k in IDENTIFY_KEYS}),
+        loop=LOOP.params(),
         noise_taus=[float(t) for t in MASANI_EXP["noise_time_constants"]],
     script:
         "../scripts/identification_synthetic_identify.py"
@@ -149,7 +164,7 @@ rule identification_synthetic_plot_heatmaps:
         QUIETSTANCE_ENV
     params:
         durations=sorted(float(d) for d in IDENT["durations"]),
-        dpi=int(IDENT["plot"]["dpi"]),
+        dpi=dpi(IDENT),
     script:
         "../scripts/identification_synthetic_plot_heatmaps.py"
 
@@ -174,7 +189,7 @@ rule identification_synthetic_plot_scatter:
     params:
         default_sensors=plain(IDENT["default_sensors"]),
         duration=max(float(d) for d in IDENT["durations"]),
-        dpi=int(IDENT["plot"]["dpi"]),
+        dpi=dpi(IDENT),
     script:
         "../scripts/identification_synthetic_plot_scatter.py"
 
@@ -198,7 +213,7 @@ rule identification_synthetic_plot_groups:
         QUIETSTANCE_ENV
     params:
         levels=list(MASANI_EXP["groups"]),
-        dpi=int(IDENT["plot"]["dpi"]),
+        dpi=dpi(IDENT),
     script:
         "../scripts/identification_synthetic_plot_groups.py"
 
@@ -223,10 +238,10 @@ rule identification_realdata_identify:
                 for k in ("vision", "surface", "group_column", "com_estimator")
             }
         ),
-        analysis=plain(HBEDB["analysis"]),
+        min_duration_s=float(HBEDB["analysis"]["min_duration_s"]),
         plausibility=plain(HBEDB["plausibility"]),
         study=plain({k: IDENT[k] for k in ("method1", "method2")}),
-        tau=float(MASANI_SIM["tau"]),
+        tau=float(config["loop"]["tau"]),
     script:
         "../scripts/identification_realdata_identify.py"
 
@@ -250,6 +265,6 @@ rule identification_realdata_plot:
         QUIETSTANCE_ENV
     params:
         references=plain(IDENT["references"]),
-        dpi=int(IDENT["plot"]["dpi"]),
+        dpi=dpi(IDENT),
     script:
         "../scripts/identification_realdata_plot.py"

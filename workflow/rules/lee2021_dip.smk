@@ -51,8 +51,6 @@ rule lee2021_dip_summarise:
         "benchmarks/lee2021/dip/summarise.tsv"
     conda:
         QUIETSTANCE_ENV
-    params:
-        cases=LEE_DIP_CASES,
     script:
         "../scripts/lee2021_dip_summarise.py"
 
@@ -76,7 +74,7 @@ rule lee2021_dip_plot_fig4:
         QUIETSTANCE_ENV
     params:
         case=LEE_DIP_FIGURES["fig4"],
-        dpi=int(LEE_DIP["plot"]["dpi"]),
+        dpi=dpi(LEE_DIP),
     script:
         "../scripts/lee2021_dip_plot_fig4.py"
 
@@ -100,6 +98,6 @@ rule lee2021_dip_plot_fig5:
         QUIETSTANCE_ENV
     params:
         case=LEE_DIP_FIGURES["fig5"],
-        dpi=int(LEE_DIP["plot"]["dpi"]),
+        dpi=dpi(LEE_DIP),
     script:
         "../scripts/lee2021_dip_plot_fig5.py"

@@ -68,7 +68,7 @@ rule lee2021_scalar_plot_fig1:
     conda:
         QUIETSTANCE_ENV
     params:
-        dpi=int(LEE_SCALAR["plot"]["dpi"]),
+        dpi=dpi(LEE_SCALAR),
         clip_quantile=float(LEE_SCALAR["plot"]["fig1_clip_quantile"]),
     script:
         "../scripts/lee2021_scalar_plot_fig1.py"
@@ -126,6 +126,6 @@ rule lee2021_scalar_plot_fig2:
     conda:
         QUIETSTANCE_ENV
     params:
-        dpi=int(LEE_SCALAR["plot"]["dpi"]),
+        dpi=dpi(LEE_SCALAR),
     script:
         "../scripts/lee2021_scalar_plot_fig2.py"

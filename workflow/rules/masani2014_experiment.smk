@@ -28,9 +28,8 @@ rule masani2014_experiment_draw_cohort:
         # in config order (it orders the cohort and Fig. 2A's comparison); each sorted
         groups={name: plain(group) for name, group in MASANI_EXP["groups"].items()},
         body=plain(MASANI_EXP["body"]),
-        loop=MASANI_LOOP.params(),
-        screening=MASANI_SCREEN.params()
-        | {"gain_margin_reading": MASANI_SIM["screening"]["gain_margin_reading"]},
+        loop=LOOP.params(),
+        screening=SCREEN.params() | {"gain_margin_reading": GAIN_MARGIN_READING},
         seed=int(MASANI_EXP["seed"]),
     script:
         "../scripts/masani2014_experiment_draw_cohort.py"
@@ -51,7 +50,7 @@ rule masani2014_experiment_record:
         protocol=plain(MASANI_EXP["protocol"]),
         sensors=plain(MASANI_EXP["sensors"]),
         noise_time_constants=[float(t) for t in MASANI_EXP["noise_time_constants"]],
-        loop=MASANI_LOOP.params(),
+        loop=LOOP.params(),
         seed=int(MASANI_EXP["seed"]),
     script:
         "../scripts/masani2014_experiment_record.py"
@@ -74,7 +73,9 @@ rule masani2014_experiment_measure:
         contents=masani_recording_contents(),
         groups=MASANI_EXP_GROUPS,
         fs=float(MASANI_EXP["protocol"]["fs"]),
-        analysis=plain(MASANI_EXP["analysis"]),
+        analysis=plain(
+            {k: MASANI_EXP["analysis"][k] for k in ("discard_s", "min_duration_s")}
+        ),
         plausibility=plain(MASANI_EXP["plausibility"]),
         differentiator=DIFFERENTIATOR,
     script:
@@ -122,7 +123,7 @@ rule masani2014_experiment_plot_fig2:
         QUIETSTANCE_ENV
     params:
         groups=MASANI_EXP_GROUPS,
-        dpi=int(MASANI_EXP["plot"]["dpi"]),
+        dpi=dpi(MASANI_EXP),
     script:
         "../scripts/masani2014_experiment_plot_fig2.py"
 
@@ -147,6 +148,6 @@ rule masani2014_experiment_plot_fig3:
         QUIETSTANCE_ENV
     params:
         groups=MASANI_EXP_GROUPS,
-        dpi=int(MASANI_EXP["plot"]["dpi"]),
+        dpi=dpi(MASANI_EXP),
     script:
         "../scripts/masani2014_experiment_plot_fig3.py"

@@ -48,9 +48,9 @@ rule masani2014_simulation_screen:
         QUIETSTANCE_ENV
     params:
         pendulums=plain(MASANI_SIM["pendulums"]),
-        loop=MASANI_LOOP.params(),
+        loop=LOOP.params(),
         grid=plain(MASANI_SIM["grid"]),
-        screening=MASANI_SCREEN.params(),
+        screening=SCREEN.params(),
     script:
         "../scripts/masani2014_simulation_screen.py"
 
@@ -67,7 +67,7 @@ rule masani2014_simulation_plan:
     conda:
         QUIETSTANCE_ENV
     params:
-        reading=MASANI_SIM["screening"]["gain_margin_reading"],
+        reading=GAIN_MARGIN_READING,
         time_constants=plain(MASANI_SIM["noise"]["time_constants"]),
         design=MASANI_SIM["noise"]["design"],
     script:
@@ -89,7 +89,7 @@ rule masani2014_simulation_simulate:
         QUIETSTANCE_ENV
     threads: 1
     params:
-        loop=MASANI_LOOP.params(),
+        loop=LOOP.params(),
         run=MASANI_RUN.params(),
     script:
         "../scripts/masani2014_simulation_simulate.py"
@@ -124,7 +124,7 @@ rule masani2014_simulation_simulate_examples:
     conda:
         QUIETSTANCE_ENV
     params:
-        loop=MASANI_LOOP.params(),
+        loop=LOOP.params(),
         run=MASANI_RUN.params(),
         examples=plain(MASANI_SIM["examples"]),
     script:
@@ -178,7 +178,6 @@ rule masani2014_simulation_summarise:
 rule masani2014_simulation_summarise_noise:
     input:
         covariances=rules.masani2014_simulation_gather.output.covariances,
-        spec=os.path.join(workflow.basedir, CLAIMS_SPEC),
         cohort=masani_cohort_table,
     output:
         noise_map=f"{MASANI_SIM_DIR}/tables/noise_map.csv",
@@ -192,6 +191,7 @@ rule masani2014_simulation_summarise_noise:
     conda:
         QUIETSTANCE_ENV
     params:
+        claims=MAP_CLAIMS,
         sd=MASANI_NOISE_SD,
         scales=[float(s) for s in MASANI_SIM["sensitivity"]["scales"]],
         noise_map=plain(MASANI_SIM["noise_map"]),
@@ -223,7 +223,7 @@ rule masani2014_simulation_plot_fig4:
         QUIETSTANCE_ENV
     params:
         exclude=bool(MASANI_SIM["plausibility"]["exclude"]),
-        dpi=int(MASANI_SIM["plot"]["dpi"]),
+        dpi=dpi(MASANI_SIM),
     script:
         "../scripts/masani2014_simulation_plot_fig4.py"
 
@@ -253,7 +253,7 @@ rule masani2014_simulation_plot_fig5:
     params:
         sd=MASANI_NOISE_SD,
         exclude=bool(MASANI_SIM["plausibility"]["exclude"]),
-        dpi=int(MASANI_SIM["plot"]["dpi"]),
+        dpi=dpi(MASANI_SIM),
     script:
         "../scripts/masani2014_simulation_plot_fig5.py"
 
@@ -276,8 +276,8 @@ rule masani2014_simulation_plot_screening:
     conda:
         QUIETSTANCE_ENV
     params:
-        reading=MASANI_SIM["screening"]["gain_margin_reading"],
-        dpi=int(MASANI_SIM["plot"]["dpi"]),
+        reading=GAIN_MARGIN_READING,
+        dpi=dpi(MASANI_SIM),
     script:
         "../scripts/masani2014_simulation_plot_screening.py"
 
@@ -301,7 +301,7 @@ rule masani2014_simulation_plot_sway:
         QUIETSTANCE_ENV
     params:
         sd=MASANI_NOISE_SD,
-        dpi=int(MASANI_SIM["plot"]["dpi"]),
+        dpi=dpi(MASANI_SIM),
     script:
         "../scripts/masani2014_simulation_plot_sway.py"
 
@@ -324,7 +324,7 @@ rule masani2014_simulation_plot_sensitivity:
     conda:
         QUIETSTANCE_ENV
     params:
-        dpi=int(MASANI_SIM["plot"]["dpi"]),
+        dpi=dpi(MASANI_SIM),
     script:
         "../scripts/masani2014_simulation_plot_sensitivity.py"
 
@@ -333,7 +333,6 @@ rule masani2014_simulation_plot_noise_map:
     input:
         noise_map=rules.masani2014_simulation_summarise_noise.output.noise_map,
         marks=rules.masani2014_simulation_summarise_noise.output.marks,
-        spec=os.path.join(workflow.basedir, CLAIMS_SPEC),
     output:
         png=report(
             f"{MASANI_SIM_DIR}/figures/noise_map.png",
@@ -349,7 +348,8 @@ rule masani2014_simulation_plot_noise_map:
     conda:
         QUIETSTANCE_ENV
     params:
+        claims=MAP_CLAIMS,
         bound_m=float(MASANI_SIM["plausibility"]["max_excursion_m"]),
-        dpi=int(MASANI_SIM["plot"]["dpi"]),
+        dpi=dpi(MASANI_SIM),
     script:
         "../scripts/masani2014_simulation_plot_noise_map.py"

@@ -44,7 +44,9 @@ rule realdata_hbedb_measure:
                 for k in ("vision", "surface", "group_column", "com_estimator")
             }
         ),
-        analysis=plain(HBEDB["analysis"]),
+        analysis=plain(
+            {k: HBEDB["analysis"][k] for k in ("discard_s", "min_duration_s")}
+        ),
         plausibility=plain(HBEDB["plausibility"]),
         differentiator=DIFFERENTIATOR,
     script:
@@ -117,7 +119,7 @@ rule realdata_hbedb_plot_fig2:
     params:
         groups=list(HBEDB["groups"]),
         com_estimator=HBEDB["com_estimator"],
-        dpi=int(HBEDB["plot"]["dpi"]),
+        dpi=dpi(HBEDB),
     script:
         "../scripts/realdata_hbedb_plot_fig2.py"
 
@@ -138,10 +140,11 @@ rule realdata_com_validate:
         validation=plain(
             {k: v for k, v in REALDATA["com_validation"].items() if k != "plot"}
         ),
-        protocol=plain(MASANI_EXP["protocol"]),
+        # the experiment's lab (its rate, transient and sensors), not its trial design
+        protocol=plain({k: MASANI_EXP["protocol"][k] for k in ("transient", "fs")}),
         sensors=plain(MASANI_EXP["sensors"]),
         noise_time_constants=[float(t) for t in MASANI_EXP["noise_time_constants"]],
-        loop=MASANI_LOOP.params(),
+        loop=LOOP.params(),
     script:
         "../scripts/realdata_com_validate.py"
 
@@ -165,6 +168,6 @@ rule realdata_com_plot_validation:
     conda:
         QUIETSTANCE_ENV
     params:
-        dpi=int(REALDATA["com_validation"]["plot"]["dpi"]),
+        dpi=dpi(REALDATA["com_validation"]),
     script:
         "../scripts/realdata_com_plot_validation.py"

@@ -7,7 +7,7 @@ description: >
   silently ignored.
 type: object
 additionalProperties: false
-required: [lee2021, posturography, masani2014, realdata, identification]
+required: [loop, plot, lee2021, posturography, masani2014, realdata, identification]
 
 $defs:
   gain_list:
@@ -54,7 +54,7 @@ properties:
           by OLS, CR(m) and Yule-Walker, scored by Eqs. (19)-(20).
         type: object
         additionalProperties: false
-        required: [seed, body, cases, sigma_e, sigma_eta, sigma_v, n_trials, duration, dt, iterations, m, yw_max_order, figures, plot]
+        required: [seed, body, cases, sigma_e, sigma_eta, sigma_v, n_trials, duration, dt, iterations, m, yw_max_order, figures]
         properties:
           seed: {description: "Root seed (not from the paper); each case draws from SeedSequence(seed, spawn_key=(case)).", type: integer, minimum: 0, default: 20210701}
           body:
@@ -106,12 +106,11 @@ properties:
               fig5: {description: "The LQR case drawn as Fig. 5 (Case 2 in the paper's caption).", type: string, minLength: 1, default: case2}
             default: {fig4: case1, fig5: case2}
           plot:
-            description: Figure style only (not from the paper).
+            description: This study's figure style, overriding the top-level plot block (optional; not from the paper).
             type: object
             additionalProperties: false
-            required: [dpi]
             properties:
-              dpi: {description: "Resolution of the PNG figures (dots per inch); not from the paper.", type: integer, minimum: 50, maximum: 1200, default: 200}
+              dpi: {description: "This study's PNG resolution (dots per inch), overriding the top-level plot.dpi; optional; not from the paper.", type: integer, minimum: 50, maximum: 1200}
       scalar:
         description: >
           The scalar system of Eq. (14), x[t+1] = a x[t] + g w[t], z[t] = h x[t] + v[t],
@@ -261,14 +260,13 @@ properties:
             description: Figure style only (not from the paper); editing it reruns only the figure rules.
             type: object
             additionalProperties: false
-            required: [dpi, fig1_clip_quantile]
+            required: [fig1_clip_quantile]
             properties:
               dpi:
-                description: Resolution of the PNG figures (dots per inch); a style choice, not from the paper.
+                description: This study's PNG resolution (dots per inch), overriding the top-level plot.dpi; optional; a style choice, not from the paper.
                 type: integer
                 minimum: 50
                 maximum: 1200
-                default: 200
               fig1_clip_quantile:
                 description: >
                   Fig. 1's y-range (a style choice, not from the paper) covers this quantile of the error bars (|mean| + SD);
@@ -276,6 +274,80 @@ properties:
                 $ref: "#/$defs/probability_quantile"
                 default: 0.95
 
+  loop:
+    description: >
+      The constants of the delayed-PID inverted-pendulum loop (Masani et al. 2014, Fig. 1
+      and Appendix 2) shared by every study that uses the loop: the Masani simulation
+      and its screen, the experiment's synthetic cohort, the real-data COM validation's
+      synthetic lab and the identification study. (Until 2026-12 these keys lived under
+      masani2014.simulation; an old config is refused with a message naming the move.)
+    type: object
+    additionalProperties: false
+    required: [g, b, tau, derivative, screening]
+    properties:
+      g:
+        description: Gravitational acceleration (m/s^2); standard gravity, as in Appendix 1's m g h.
+        $ref: "#/$defs/positive_number"
+        default: 9.81
+      b:
+        description: Mechanical viscosity B (N m s/rad), Appendix 2.
+        type: number
+        minimum: 0
+        default: 5.0
+      tau:
+        description: Total neural time delay tau (s), Appendix 2. masani2014.simulation.run.dt must divide it.
+        $ref: "#/$defs/positive_number"
+        default: 0.08
+      derivative:
+        description: >
+          The D term of the neural PID. Fig. 1 shows no derivative filter, so the
+          default is the ideal derivative Kd s (the sensory noise's derivative enters
+          as its increment over each step); "filtered" is Simulink's PID block,
+          Kd N s / (s + N). Screening and simulation always use the same form.
+        type: object
+        additionalProperties: false
+        required: [form, filter_n]
+        properties:
+          form:
+            description: "ideal (Fig. 1 as drawn) or filtered (not from the paper: Simulink's default PID block)."
+            enum: [ideal, filtered]
+            default: ideal
+          filter_n:
+            description: Filter coefficient N (rad/s) of the filtered form; not from the paper (Simulink's default is 100).
+            $ref: "#/$defs/positive_number"
+            default: 100.0
+      screening:
+        description: >
+          The Nyquist screen (Section 2.2.2): exact frequency response, encirclement
+          count, gain margin 2 dB and phase margin 5 degrees. "Gain margin 2 dB" can be
+          read two ways for this open-loop-unstable loop; both verdicts are always
+          computed and reported, and gain_margin_reading picks the one that selects
+          the simulated configurations.
+        type: object
+        additionalProperties: false
+        required: [phase_margin_deg, gain_margin_db, gain_margin_reading, omega_min, omega_max, points_per_decade]
+        properties:
+          phase_margin_deg: {description: "Required phase margin (degrees), Section 2.2.2: at every gain crossover of the whole loop L (neural and mechanical paths, K and B included), |angle(L) + 180| >= this, so that no rotation of the curve by less can reach -1.", type: number, minimum: 0, default: 5.0}
+          gain_margin_db: {description: "Required gain margin (dB), Section 2.2.2.", type: number, minimum: 0, default: 2.0}
+          gain_margin_reading:
+            description: >
+              upper = every upper gain margin >= 2 dB (MATLAB's margin); both = every
+              -180 degree crossing at least 2 dB from 0 dB, lower margins and the
+              omega = 0 crossing (Ki = 0) included. Section 2.2.2 does not say which.
+            enum: [upper, both]
+            default: upper
+          omega_min: {description: "Lowest frequency of the screening grid (rad/s); not from the paper.", $ref: "#/$defs/positive_number", default: 0.001}
+          omega_max: {description: "Highest frequency (rad/s); not from the paper. Beyond it |L| must be provably below 0.5.", $ref: "#/$defs/positive_number", default: 300.0}
+          points_per_decade: {description: "Logarithmic grid density; not from the paper. Crossings are refined by bisection.", type: integer, minimum: 50, default: 500}
+  plot:
+    description: >
+      The figures' style, shared by every study (not from the papers). A study's own
+      `plot` block may override `dpi`; editing it reruns only the figure rules.
+    type: object
+    additionalProperties: false
+    required: [dpi]
+    properties:
+      dpi: {description: "Resolution of every PNG figure (dots per inch) unless a study's plot.dpi overrides it; not from the paper.", type: integer, minimum: 50, maximum: 1200, default: 200}
   posturography:
     description: Signal processing shared by the Masani simulation and experiment studies.
     type: object
@@ -317,7 +389,7 @@ properties:
           (27 young, 23 elderly) measured by simulated sensors, or run on real recordings.
         type: object
         additionalProperties: false
-        required: [source, seed, groups, bounds, body, noise_time_constants, protocol, sensors, analysis, plausibility, plot]
+        required: [source, seed, groups, bounds, body, noise_time_constants, protocol, sensors, analysis, plausibility]
         properties:
           source:
             description: >
@@ -484,17 +556,16 @@ properties:
               laser_range_m: {description: "Range (max - min) of a trial's laser displacement (m), as cop_range_m; not from the paper.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [1.0e-6, 0.2]}
               f_ap_per_weight_max: {description: "Largest |f_ap| / (M g) in a trial; not from the paper (quiet standing stays near 0.01).", $ref: "#/$defs/positive_number", default: 0.1}
           plot:
-            description: Figure style only (not from the paper).
+            description: This study's figure style, overriding the top-level plot block (optional; not from the paper).
             type: object
             additionalProperties: false
-            required: [dpi]
             properties:
-              dpi: {description: "Resolution of the PNG figures (dots per inch); not from the paper.", type: integer, minimum: 50, maximum: 1200, default: 200}
+              dpi: {description: "This study's PNG resolution (dots per inch), overriding the top-level plot.dpi; optional; not from the paper.", type: integer, minimum: 50, maximum: 1200}
       simulation:
         description: The simulation study (Section 2.2, Fig. 1, Appendix 2).
         type: object
         additionalProperties: false
-        required: [seed, pendulums, g, b, tau, grid, derivative, screening, noise, run, examples, stats, sensitivity, noise_map, plausibility, plot]
+        required: [seed, pendulums, grid, noise, run, examples, stats, sensitivity, noise_map, plausibility]
         properties:
           seed:
             description: >
@@ -525,19 +596,6 @@ properties:
               - {name: average, h: 0.846, m: 59.2, inertia: 55.2}
               - {name: largest, h: 0.896, m: 68.8, inertia: 69.0}
               - {name: smallest, h: 0.797, m: 49.6, inertia: 41.3}
-          g:
-            description: Gravitational acceleration (m/s^2); standard gravity, as in Appendix 1's m g h.
-            $ref: "#/$defs/positive_number"
-            default: 9.81
-          b:
-            description: Mechanical viscosity B (N m s/rad), Appendix 2.
-            type: number
-            minimum: 0
-            default: 5.0
-          tau:
-            description: Total neural time delay tau (s), Appendix 2. run.dt must divide it.
-            $ref: "#/$defs/positive_number"
-            default: 0.08
           grid:
             description: >
               The gain grid of Appendix 2: Kp (N m/rad), Ki (N m/(rad s)), Kd (N m s/rad),
@@ -557,47 +615,6 @@ properties:
                 uniqueItems: true
                 items: {$ref: "#/$defs/positive_number"}
                 default: [0.1, 0.15, 0.2]
-          derivative:
-            description: >
-              The D term of the neural PID. Fig. 1 shows no derivative filter, so the
-              default is the ideal derivative Kd s (the sensory noise's derivative enters
-              as its increment over each step); "filtered" is Simulink's PID block,
-              Kd N s / (s + N). Screening and simulation always use the same form.
-            type: object
-            additionalProperties: false
-            required: [form, filter_n]
-            properties:
-              form:
-                description: "ideal (Fig. 1 as drawn) or filtered (not from the paper: Simulink's default PID block)."
-                enum: [ideal, filtered]
-                default: ideal
-              filter_n:
-                description: Filter coefficient N (rad/s) of the filtered form; not from the paper (Simulink's default is 100).
-                $ref: "#/$defs/positive_number"
-                default: 100.0
-          screening:
-            description: >
-              The Nyquist screen (Section 2.2.2): exact frequency response, encirclement
-              count, gain margin 2 dB and phase margin 5 degrees. "Gain margin 2 dB" can be
-              read two ways for this open-loop-unstable loop; both verdicts are always
-              computed and reported, and gain_margin_reading picks the one that selects
-              the simulated configurations.
-            type: object
-            additionalProperties: false
-            required: [phase_margin_deg, gain_margin_db, gain_margin_reading, omega_min, omega_max, points_per_decade]
-            properties:
-              phase_margin_deg: {description: "Required phase margin (degrees), Section 2.2.2: at every gain crossover of the whole loop L (neural and mechanical paths, K and B included), |angle(L) + 180| >= this, so that no rotation of the curve by less can reach -1.", type: number, minimum: 0, default: 5.0}
-              gain_margin_db: {description: "Required gain margin (dB), Section 2.2.2.", type: number, minimum: 0, default: 2.0}
-              gain_margin_reading:
-                description: >
-                  upper = every upper gain margin >= 2 dB (MATLAB's margin); both = every
-                  -180 degree crossing at least 2 dB from 0 dB, lower margins and the
-                  omega = 0 crossing (Ki = 0) included. Section 2.2.2 does not say which.
-                enum: [upper, both]
-                default: upper
-              omega_min: {description: "Lowest frequency of the screening grid (rad/s); not from the paper.", $ref: "#/$defs/positive_number", default: 0.001}
-              omega_max: {description: "Highest frequency (rad/s); not from the paper. Beyond it |L| must be provably below 0.5.", $ref: "#/$defs/positive_number", default: 300.0}
-              points_per_decade: {description: "Logarithmic grid density; not from the paper. Crossings are refined by bisection.", type: integer, minimum: 50, default: 500}
           noise:
             description: >
               The three noises of Fig. 1, each first-order low-pass filtered Gaussian
@@ -759,12 +776,11 @@ properties:
                 type: boolean
                 default: false
           plot:
-            description: Figure style only (not from the paper).
+            description: This study's figure style, overriding the top-level plot block (optional; not from the paper).
             type: object
             additionalProperties: false
-            required: [dpi]
             properties:
-              dpi: {description: "Resolution of the PNG figures (dots per inch); not from the paper.", type: integer, minimum: 50, maximum: 1200, default: 200}
+              dpi: {description: "This study's PNG resolution (dots per inch), overriding the top-level plot.dpi; optional; not from the paper.", type: integer, minimum: 50, maximum: 1200}
   realdata:
     description: >
       Real recordings (not from either paper): Masani et al.'s analysis of Section
@@ -782,7 +798,7 @@ properties:
           the paper; Masani et al.'s condition (eyes open, firm surface) by default.
         type: object
         additionalProperties: false
-        required: [source, vision, surface, group_column, groups, com_estimator, analysis, plausibility, chunks, plot]
+        required: [source, vision, surface, group_column, groups, com_estimator, analysis, plausibility, chunks]
         properties:
           source:
             description: >
@@ -860,12 +876,11 @@ properties:
               f_z_per_weight: {description: "Range of f_z / (M g) (the vertical force per body weight); not from the paper: below 0.5 the subject stepped off, and a foam pad weighs a few kg.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [0.5, 1.5]}
           chunks: {description: "Jobs the trials are measured in (a workflow knob, not from the paper; results do not depend on it).", type: integer, minimum: 1, maximum: 100, default: 2}
           plot:
-            description: Figure style only (not from the paper).
+            description: This study's figure style, overriding the top-level plot block (optional; not from the paper).
             type: object
             additionalProperties: false
-            required: [dpi]
             properties:
-              dpi: {description: "Resolution of the PNG figures (dots per inch); not from the paper.", type: integer, minimum: 50, maximum: 1200, default: 200}
+              dpi: {description: "This study's PNG resolution (dots per inch), overriding the top-level plot.dpi; optional; not from the paper.", type: integer, minimum: 50, maximum: 1200}
       com_validation:
         description: >
           The force-plate COM estimators checked where the truth is known: subjects of
@@ -873,7 +888,7 @@ properties:
           their true COM kept. Not from the paper.
         type: object
         additionalProperties: false
-        required: [subjects_per_group, n_trials, duration, rates, seed, plot]
+        required: [subjects_per_group, n_trials, duration, rates, seed]
         properties:
           subjects_per_group: {description: "The first subjects of each synthetic group used; not from the paper.", $ref: "#/$defs/positive_int", default: 5}
           n_trials: {description: "Trials per subject; not from the paper.", $ref: "#/$defs/positive_int", default: 2}
@@ -887,12 +902,11 @@ properties:
             default: [1000.0, 100.0]
           seed: {description: "Root seed of the validation's recordings (not from the paper).", type: integer, minimum: 0, default: 20160101}
           plot:
-            description: Figure style only (not from the paper).
+            description: This study's figure style, overriding the top-level plot block (optional; not from the paper).
             type: object
             additionalProperties: false
-            required: [dpi]
             properties:
-              dpi: {description: "Resolution of the PNG figures (dots per inch); not from the paper.", type: integer, minimum: 50, maximum: 1200, default: 200}
+              dpi: {description: "This study's PNG resolution (dots per inch), overriding the top-level plot.dpi; optional; not from the paper.", type: integer, minimum: 50, maximum: 1200}
   identification:
     description: >
       The bridge between the papers (not from the paper: neither does it). Each subject
@@ -909,13 +923,13 @@ properties:
       noise.
     type: object
     additionalProperties: false
-    required: [seed, fs, n_trials, durations, transient, designs, white_sd_n3, sensors, default_sensors, method1, method2, identifiable_se, variant, min_group_size, references, chunks, plot]
+    required: [seed, fs, n_trials, durations, transient, designs, white_sd_n3, sensors, default_sensors, method1, method2, identifiable_se, variant, min_group_size, references, chunks]
     properties:
       seed: {description: "Root seed of the simulations and the sensor noise; not from the paper.", type: integer, minimum: 0, default: 20210301}
       fs:
         description: >
           Simulation and identification rate (Hz); not from the paper. 100 Hz is the
-          HBEDB's rate and the usual force-plate rate; tau (masani2014.simulation.tau)
+          HBEDB's rate and the usual force-plate rate; tau (loop.tau)
           must be a whole number of samples. The Cramer-Rao bound of model 2 does not
           depend on it (the information is in the sway band).
         $ref: "#/$defs/positive_number"

@@ -1,14 +1,10 @@
 """Judge every claim of the spec against the result tables; write claims.csv and .md."""
 
-import yaml
-
 from quietstance.claims import evaluate, to_markdown
 from quietstance.io import atomic_path, setup_logging, write_table
 
 log = setup_logging(snakemake.log[0])
-with open(snakemake.input.spec) as fh:
-    spec = yaml.safe_load(fh)
-table = evaluate(spec, ".")
+table = evaluate(snakemake.params.claims, ".")
 write_table(table, snakemake.output.csv)
 with atomic_path(snakemake.output.md) as tmp:
     tmp.write_text(to_markdown(table) + "\n")

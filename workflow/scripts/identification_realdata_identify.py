@@ -26,7 +26,7 @@ table = identify_hbedb(
     method1=p.study["method1"],
     method2=p.study["method2"],
     com_estimator=p.selection["com_estimator"],
-    min_duration=float(p.analysis["min_duration_s"]),
+    min_duration=p.min_duration_s,
     plausibility=Plausibility(**p.plausibility),
 )
 write_table(table, snakemake.output.subjects)

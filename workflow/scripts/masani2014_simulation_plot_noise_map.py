@@ -1,18 +1,15 @@
 """Masani et al.: where each simulation claim holds across noise-amplitude mixes."""
 
 import pandas as pd
-import yaml
 
 from quietstance.io import save_figure, setup_logging
 from quietstance.studies.masani2014.simulation.noise_map_plots import plot_noise_map
 
 log = setup_logging(snakemake.log[0])
-with open(snakemake.input.spec) as fh:
-    claims = yaml.safe_load(fh)
 fig = plot_noise_map(
     pd.read_csv(snakemake.input.noise_map),
     pd.read_csv(snakemake.input.marks),
-    claims,
+    snakemake.params.claims,
     snakemake.params.bound_m,
 )
 save_figure(fig, [snakemake.output.png, snakemake.output.pdf], dpi=snakemake.params.dpi)

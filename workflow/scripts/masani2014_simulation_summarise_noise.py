@@ -4,7 +4,6 @@ All from the stored covariances (no simulation)."""
 
 import numpy as np
 import pandas as pd
-import yaml
 
 from quietstance.io import setup_logging, write_table
 from quietstance.studies.masani2014.simulation.noise_map import (
@@ -17,8 +16,7 @@ from quietstance.studies.masani2014.simulation.noise_map import (
 log = setup_logging(snakemake.log[0])
 p = snakemake.params
 covariances = pd.read_csv(snakemake.input.covariances)
-with open(snakemake.input.spec) as fh:
-    claims = yaml.safe_load(fh)
+claims = p.claims  # the claims spec's entries of the noise map
 cohort_files = list(snakemake.input.cohort)  # empty when the experiment runs on real data
 cohort = pd.read_csv(cohort_files[0]) if cohort_files else None
 options = {"alpha": p.alpha, "duration": p.duration, "bound_m": p.bound_m}

@@ -15,7 +15,31 @@ from typing import Any
 
 from .config_checks import CHECKS
 
-__all__ = ["ConfigError", "check_config", "plain", "schema_errors", "validate"]
+__all__ = [
+    "MOVED_KEYS",
+    "ConfigError",
+    "check_config",
+    "moved_keys",
+    "plain",
+    "schema_errors",
+    "validate",
+]
+
+MOVED_KEYS: dict[str, str] = {
+    "masani2014.simulation.g": "loop.g",
+    "masani2014.simulation.b": "loop.b",
+    "masani2014.simulation.tau": "loop.tau",
+    "masani2014.simulation.derivative": "loop.derivative",
+    "masani2014.simulation.screening": "loop.screening",
+}
+"""Keys that moved to a shared block (old key -> new key), named when an old config is used.
+
+The loop's constants drive four studies (the Masani simulation and experiment, the
+real-data COM validation, the identification), so they live in one top-level ``loop``
+block; each study's ``plot.dpi`` became one top-level ``plot.dpi`` that a study's own
+``plot`` block may still override (so an old study ``plot.dpi`` is valid as an override
+and needs no move, but the top-level block must exist).
+"""
 
 
 class ConfigError(ValueError):
@@ -118,6 +142,49 @@ def check_config(config: Mapping[str, Any], workdir: str | Path | None = None) -
     return problems
 
 
+def moved_keys(config: Mapping[str, Any]) -> list[str]:
+    """Name every key of an old configuration that has moved, with its new place.
+
+    Parameters
+    ----------
+    config : mapping
+        The whole configuration.
+
+    Returns
+    -------
+    list of str
+        One message per moved key found (see :data:`MOVED_KEYS`), and one if the
+        top-level ``plot`` block is missing from a whole configuration; empty for a
+        current one.
+
+    Examples
+    --------
+    >>> old = {"loop": {}, "plot": {}, "masani2014": {"simulation": {"tau": 0.08}}}
+    >>> print(moved_keys(old)[0])
+    config key 'masani2014.simulation.tau' has moved to 'loop.tau' (one block shared by
+    every study of the loop): move it there
+    """
+    problems = []
+    for old, new in MOVED_KEYS.items():
+        node: Any = config
+        for part in old.split("."):
+            node = node.get(part, _MISSING) if isinstance(node, Mapping) else _MISSING
+        if node is not _MISSING:
+            problems.append(
+                f"config key '{old}' has moved to '{new}' (one block shared by every "
+                "study of the loop): move it there"
+            )
+    if "plot" not in config and "masani2014" in config:  # a whole config of before
+        problems.append(
+            "config key 'plot' is missing: the figures' dpi is now one top-level block, "
+            "plot: {dpi: 200}, which a study's own plot.dpi may override"
+        )
+    return problems
+
+
+_MISSING = object()
+
+
 def validate(
     config: Mapping[str, Any], schema: Mapping[str, Any], workdir: str | Path | None = None
 ) -> None:
@@ -145,6 +212,9 @@ def validate(
     ...     print(exc.problems)
     ["config key 'n': 0 is less than the minimum of 1"]
     """
+    problems = moved_keys(config)
+    if problems:
+        raise ConfigError(problems)
     problems = schema_errors(config, schema)
     if problems:
         raise ConfigError(problems)

@@ -156,12 +156,12 @@ def _lee_dip(cfg: Mapping[str, Any], workdir: Path) -> Iterator[str]:
 @_check
 def _masani_delay_steps(cfg: Mapping[str, Any], workdir: Path) -> Iterator[str]:
     """Check that the delay is a whole number of simulation steps."""
-    sim = cfg["masani2014"]["simulation"]
-    ratio = sim["tau"] / sim["run"]["dt"]
+    sim, tau = cfg["masani2014"]["simulation"], cfg["loop"]["tau"]
+    ratio = tau / sim["run"]["dt"]
     if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
         yield (
             f"config key 'masani2014.simulation.run.dt' is {sim['run']['dt']} s, but the delay "
-            f"'masani2014.simulation.tau' = {sim['tau']} s must be a whole number of steps"
+            f"'loop.tau' = {tau} s must be a whole number of steps"
         )
 
 
@@ -332,17 +332,17 @@ def _differentiator_below_nyquist(cfg: Mapping[str, Any], workdir: Path) -> Iter
 @_check
 def _screen_grid_reaches_far_enough(cfg: Mapping[str, Any], workdir: Path) -> Iterator[str]:
     """Check that the screen's grid ends where |L| < 0.5 for the grid's strongest loop."""
-    sim = cfg["masani2014"]["simulation"]
-    w = sim["screening"]["omega_max"]
+    sim, loop = cfg["masani2014"]["simulation"], cfg["loop"]
+    w = loop["screening"]["omega_max"]
     grid = sim["grid"]
-    n = sim["derivative"]["filter_n"] if sim["derivative"]["form"] == "filtered" else w
+    n = loop["derivative"]["filter_n"] if loop["derivative"]["form"] == "filtered" else w
     num = max(grid["kp"]) + max(grid["ki"]) / w + max(grid["kd"]) * min(w, n)
-    num += max(grid["k"]) + sim["b"] * w
+    num += max(grid["k"]) + loop["b"] * w
     for i, p in enumerate(sim["pendulums"]):
-        den = p["inertia"] * w**2 - p["m"] * sim["g"] * p["h"]
+        den = p["inertia"] * w**2 - p["m"] * loop["g"] * p["h"]
         if den <= 0 or num / den >= 0.5:
             yield (
-                f"config key 'masani2014.simulation.screening.omega_max' is {w} rad/s, where the "
+                f"config key 'loop.screening.omega_max' is {w} rad/s, where the "
                 f"loop gain of the strongest gains of 'masani2014.simulation.grid' on pendulum "
                 f"{i} may still exceed 0.5: raise omega_max"
             )
@@ -392,12 +392,12 @@ def _identification(cfg: Mapping[str, Any], workdir: Path) -> Iterator[str]:
                 f"config key '{where}.default_sensors.{key}' is {value}, which is not a value of "
                 f"'{where}.sensors.{key}' {ident['sensors'][key]}"
             )
-    tau = cfg["masani2014"]["simulation"]["tau"]
+    tau = cfg["loop"]["tau"]
     steps = tau * ident["fs"]
     if abs(steps - round(steps)) > 1e-6 or round(steps) < 2:
         yield (
             f"config key '{where}.fs' is {ident['fs']} Hz: the delay "
-            f"'masani2014.simulation.tau' ({tau} s) must be a whole number (>= 2) of samples"
+            f"'loop.tau' ({tau} s) must be a whole number (>= 2) of samples"
         )
     lags = ident["method2"]["torque_lags"]
     n_instruments = max(int(round(steps)) - 2, 0) + len(lags)  # lean lags 3..tau fs

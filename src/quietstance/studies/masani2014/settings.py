@@ -77,24 +77,24 @@ class LoopSettings:
         derivative_coefficient(self.derivative_form, self.derivative_filter_n)
 
     @classmethod
-    def from_config(cls, simulation: Mapping[str, Any]) -> LoopSettings:
-        """Build from the ``masani2014.simulation`` block (keys g, b, tau, derivative).
+    def from_config(cls, loop: Mapping[str, Any]) -> LoopSettings:
+        """Build from the top-level ``loop`` block (keys g, b, tau, derivative).
 
         Parameters
         ----------
-        simulation : mapping
-            The config block.
+        loop : mapping
+            The config block (its ``screening`` is read by :class:`ScreenSettings`).
 
         Returns
         -------
         LoopSettings
         """
         return cls(
-            g=float(simulation["g"]),
-            b=float(simulation["b"]),
-            tau=float(simulation["tau"]),
-            derivative_form=str(simulation["derivative"]["form"]),
-            derivative_filter_n=float(simulation["derivative"]["filter_n"]),
+            g=float(loop["g"]),
+            b=float(loop["b"]),
+            tau=float(loop["tau"]),
+            derivative_form=str(loop["derivative"]["form"]),
+            derivative_filter_n=float(loop["derivative"]["filter_n"]),
         )
 
     def params(self) -> dict[str, Any]:
@@ -269,7 +269,7 @@ class ScreenSettings:
 
     @classmethod
     def from_config(cls, screening: Mapping[str, Any]) -> ScreenSettings:
-        """Build from the ``masani2014.simulation.screening`` block.
+        """Build from the ``loop.screening`` block.
 
         Parameters
         ----------

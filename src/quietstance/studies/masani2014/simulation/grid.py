@@ -329,7 +329,7 @@ def require_accepted(table: pd.DataFrame, reading: str) -> pd.DataFrame:
             f"no configuration of the grid passes the screen under the {reading!r} gain-margin "
             f"reading ({len(table)} configurations, {int(table['stable'].sum())} stable; "
             f"accepted {counts}): nothing to simulate. Widen the grid "
-            "(masani2014.simulation.grid), relax the margins (masani2014.simulation.screening) "
+            "(masani2014.simulation.grid), relax the margins (loop.screening) "
             "or use the 'upper' reading"
         )
     return accepted
