@@ -27,6 +27,7 @@ dependencies:
       - cycler==0.12.1
       - docutils==0.22.4
       - dpath==2.2.0
+      - execnet==2.1.2
       - fastjsonschema==2.22.3
       - fonttools==4.69.1
       - formulaic==1.2.2
@@ -65,6 +66,7 @@ dependencies:
       - pydantic_core==2.50.5
       - Pygments==2.21.0
       - pyparsing==3.3.3
+      - pytest-xdist==3.8.0
       - pytest==9.2.0
       - python-dateutil==4.0.0
       - pytokens==0.4.1

@@ -86,31 +86,48 @@ def _bump(x: Any, up: bool = True) -> Any:
     return x
 
 
-def candidate_edits(key: str, value: Any) -> Iterator[Any]:
-    """Plausible edits of a leaf, nearest first (the caller keeps the first valid one)."""
+# String keys with neither an enum nor a sibling of the same kind: values to try.
+STRING_EDITS = {
+    "realdata.hbedb.group_column": ["Gender", "Vision"],
+}
+# Numbers that must be one of a grid's values: another value of that grid.
+VALUE_EDITS = {
+    "identification.default_sensors.laser_d": [0.0],
+    "identification.default_sensors.cop_ap": [0.0],
+}
+
+
+def candidate_edits(key: str, value: Any, siblings: tuple = ()) -> Iterator[Any]:
+    """Plausible edits of a leaf, nearest first (the caller keeps the first valid one);
+    ``siblings`` are the values of the other keys of its mapping."""
     node = _schema_node(key)
     if "enum" in node:
         yield from (v for v in node["enum"] if v != value)
         return
+    yield from (v for v in VALUE_EDITS.get(key, []) if v != value)
     if isinstance(value, bool):
         yield not value
     elif isinstance(value, (int, float)):
         yield _bump(value)
         yield _bump(value, up=False)
+        yield from (type(value)(value * f) for f in (2, 0.5) if value * f != value)
     elif isinstance(value, str):
-        items = node.get("items", {})
-        yield from (v for v in items.get("enum", []) if v != value)
+        yield from (v for v in siblings if isinstance(v, str) and v != value)
+        yield from (v for v in STRING_EDITS.get(key, []) if v != value)
     elif isinstance(value, list) and value:
         last = value[-1]
         if isinstance(last, Mapping):  # a list of records: change its last record's numbers
             for field, v in last.items():
                 if isinstance(v, (int, float)) and not isinstance(v, bool):
                     yield [*value[:-1], {**last, field: _bump(v)}]
+                    yield [*value[:-1], {**last, field: _bump(v, up=False)}]
         elif isinstance(last, list):
             yield [*value[:-1], [_bump(v) for v in last]]
         elif isinstance(last, (int, float)) and not isinstance(last, bool):
             yield [*value[:-1], _bump(last)]
             yield [*value[:-1], _bump(last, up=False)]
+            yield [*value[:-1], type(last)(last * 2)]
+            yield [*value, type(last)(max(value) * 2 if max(value) else 1)]  # one level more
             if len(value) > 1:
                 yield value[:-1]
         elif isinstance(last, str):
@@ -118,6 +135,7 @@ def candidate_edits(key: str, value: Any) -> Iterator[Any]:
             yield from ([*value, v] for v in enum if v not in value)
             if len(value) > 1:
                 yield value[:-1]
+                yield value[::-1]
 
 
 # --------------------------------------------------------------------- declared params
@@ -164,7 +182,9 @@ def _cache_snakefile_parsing() -> None:
     swf.parse = parse
 
 
-def declared(workdir: Path, config: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
+def declared(
+    workdir: Path, config: Mapping[str, Any], plan: list[set[str]] | None = None
+) -> dict[str, dict[str, Any]]:
     """Every rule's params and input files, evaluated for ``config`` on ``workdir``.
 
     The workflow is parsed by Snakemake's API in this process (as ``snakemake -n`` would,
@@ -172,15 +192,22 @@ def declared(workdir: Path, config: Mapping[str, Any]) -> dict[str, dict[str, An
     callable params and inputs are called with each job's wildcards, taken from the
     files that other rules request by name.
 
+    With ``plan`` (a list), the same loaded workflow then builds its DAG and dry-runs it,
+    as ``snakemake -n --nolock`` does, and the rules of the jobs it would run are
+    appended to ``plan`` (``all`` left out).
+
     Returns
     -------
     dict
         rule name -> {"params": {name: value}, "input": sorted list of str,
+        "resources": {name: value} (memory knobs: no rerun when they change),
         "producer": {input file: the rule that writes it}, "upstream": those rules}.
     """
     from snakemake.api import SnakemakeApi
     from snakemake.settings.types import (
         ConfigSettings,
+        DAGSettings,
+        ExecutionSettings,
         OutputSettings,
         ResourceSettings,
         StorageSettings,
@@ -191,7 +218,7 @@ def declared(workdir: Path, config: Mapping[str, Any]) -> dict[str, dict[str, An
     _cache_snakefile_parsing()
     with SnakemakeApi(OutputSettings(quiet={"all"})) as api:
         workflow_api = api.workflow(
-            resource_settings=ResourceSettings(),
+            resource_settings=ResourceSettings(cores=1),
             config_settings=ConfigSettings(config=copy.deepcopy(dict(config))),
             storage_settings=StorageSettings(),
             workflow_settings=WorkflowSettings(),
@@ -216,7 +243,17 @@ def declared(workdir: Path, config: Mapping[str, Any]) -> dict[str, dict[str, An
                 value = _evaluate(item, wildcards_list)
                 for f in _flatten(value):
                     files.add(str(f))
-            out[rule.name] = {"params": params, "input": sorted(files), "rule": rule}
+            resources = {
+                k: _evaluate(v, wildcards_list)
+                for k, v in rule.resources.items()
+                if not k.startswith("_") and k not in ("tmpdir",)
+            }
+            out[rule.name] = {
+                "params": params,
+                "input": sorted(files),
+                "resources": resources,
+                "rule": rule,
+            }
         for name, info in out.items():  # the rule each input file comes from
             info["producer"] = {
                 f: other
@@ -227,6 +264,13 @@ def declared(workdir: Path, config: Mapping[str, Any]) -> dict[str, dict[str, An
             info["upstream"] = set(info["producer"].values())
         for info in out.values():
             del info["rule"]
+        if plan is not None:
+            dag_api = workflow_api.dag(DAGSettings())
+            dag_api.execute_workflow(
+                executor="dryrun", execution_settings=ExecutionSettings(lock=False)
+            )
+            jobs = workflow._dag.needrun_jobs(exclude_finished=False)
+            plan.append({job.rule.name for job in jobs} - {"all"})
         return out
 
 

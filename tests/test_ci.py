@@ -6,7 +6,8 @@ one (the clone's config/config.yaml is the small config, and its results/ start 
 the small run's, less the claims, so the reproduction step has real work to do but not
 all of it), and the tests job's `pytest` collects the suite instead of running it (this
 test is part of it). The install job's step is the README's install command, which
-`.ci/run` runs for real on every submission: here the clone's `.venv` is this venv.
+`.ci/run` runs for real on every submission: here the clone's `.venv` is this venv, with
+the clone's `src/` first on the path as its editable install would put it.
 """
 
 from __future__ import annotations
@@ -82,7 +83,11 @@ def test_the_reproduction_uploads_everything_a_reader_needs_even_after_a_failure
 
 
 def _bash(script: str, cwd: Path) -> subprocess.CompletedProcess[str]:
-    env = {k: v for k, v in os.environ.items() if k != "SNAKEMAKE_PROFILE"} | {"CI": "true"}
+    # the clone's own library first, as its editable install would be in CI
+    env = {k: v for k, v in os.environ.items() if k != "SNAKEMAKE_PROFILE"} | {
+        "CI": "true",
+        "PYTHONPATH": str(cwd / "src"),
+    }
     return subprocess.run(
         ["bash", "-eo", "pipefail", "-c", script],
         cwd=cwd,
@@ -105,7 +110,7 @@ def test_every_ci_step_runs_verbatim_in_a_fresh_clone(small_run, tmp_path):
     # the tests job: its pytest collects (this test is one of them)
     (step,) = run_steps("tests")
     assert step["run"] == ".venv/bin/pytest"
-    proc = _bash(step["run"] + " --collect-only -q", clone)
+    proc = _bash(step["run"] + " --collect-only -q -n 0", clone)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     assert " tests collected" in proc.stdout
     # the reproduce job: every step verbatim

@@ -4,7 +4,9 @@
   where the script reads it key by key): a param holds only what its rule reads.
 - The key walk: each leaf key of config/config.yaml is edited in turn on the built small
   tree, and ``snakemake -n`` must plan exactly the rules whose declared params (or
-  input files) change under that edit, plus everything downstream of them. The
+  input files) change under that edit, plus everything downstream of them; a key that
+  only sizes a job's memory (a resource, such as ``lee2021.scalar.chunk_iterations``)
+  must plan nothing. The
   expected set is derived from the rules' declared params as Snakemake evaluates them
   (tests/rule_params.py), not from a hand list.
 - A copied tree (the checkout and the working directory, mtimes kept) has nothing to do.
@@ -25,6 +27,7 @@ from rule_params import (
     candidate_edits,
     declared,
     edited,
+    get,
     leaf_keys,
     script_reads,
     scripts,
@@ -133,48 +136,50 @@ def test_every_leaf_key_reruns_exactly_the_rules_that_read_it(small_run, base, t
     keys = [k for k, _ in leaf_keys(full)]
     assert sorted(k for k, _ in leaf_keys(config)) == sorted(keys), "the small config differs"
     assert len(keys) > 150
-    groups: dict[frozenset, list[tuple[str, object]]] = {}
-    report = {}
+    report, no_edit, dead, wrong = {}, [], [], []
     for key, value in leaf_keys(config):
         if key in NO_VALID_EDIT:
             continue
-        for candidate in candidate_edits(key, value):
-            new_config = edited(config, key, candidate)
-            try:
-                new = declared(small_run, new_config)
+        parent = key.rpartition(".")[0]
+        siblings = tuple(get(config, parent).values()) if parent else ()
+        for candidate in candidate_edits(key, value, siblings):
+            plan: list[set[str]] = []
+            try:  # the edited workflow, loaded and dry-run in this process
+                new = declared(small_run, edited(config, key, candidate), plan)
             except Exception:  # refused before any job: try the next edit
                 continue
             break
         else:
-            raise AssertionError(f"no valid edit of '{key}' (= {value!r}) was found")
+            no_edit.append(f"{key} (= {value!r})")
+            continue
         direct = _changed(base, new, small_run)
-        assert direct, f"editing '{key}' changes no rule's params or inputs: a dead key"
-        expected = frozenset(_descendants(new, direct))
-        report[key] = (direct, expected)
-        groups.setdefault(expected, []).append((key, candidate))
-    # one dry run per distinct expected set, with every key of the group edited at once:
-    # no key of the group may rerun a rule outside the set, and the set is what it plans
-    for expected, members in groups.items():
-        combined = config
-        for key, candidate in members:
-            combined = edited(combined, key, candidate)
-        try:
-            declared(small_run, combined)
-            runs = [(combined, [k for k, _ in members])]
-        except Exception:  # the keys' edits together break a cross-key check: one by one
-            runs = [(edited(config, k, c), [k]) for k, c in members]
-        for cfg, names in runs:
-            planned = _plan(small_run, cfg, tmp_path)
-            assert planned == set(expected), (
-                f"editing {names} planned {sorted(planned)}, expected {sorted(expected)}: "
-                f"extra {sorted(planned - expected)}, missing {sorted(expected - planned)}"
+        knob = any(base[r]["resources"] != new[r]["resources"] for r in new)
+        if not (direct or knob):
+            dead.append(key)
+        expected = _descendants(new, direct)
+        report[key] = (direct, expected, candidate)
+        if plan[0] != expected:
+            wrong.append(
+                f"editing '{key}' to {candidate!r} plans {sorted(plan[0])}, expected "
+                f"{sorted(expected)}: extra {sorted(plan[0] - expected)}, missing "
+                f"{sorted(expected - plan[0])}"
             )
-    lines = [f"{k}: {sorted(d)} -> {len(e)} rules" for k, (d, e) in sorted(report.items())]
+    assert not no_edit, f"no valid edit found for {no_edit}"
+    assert not dead, f"editing {dead} changes no rule's params, inputs or resources"
+    assert not wrong, "\n".join(wrong)
+    lines = [
+        f"{k} = {c!r}: {sorted(d)} -> {len(e)} rules" for k, (d, e, c) in sorted(report.items())
+    ]
     (small_run / "key_walk.txt").write_text("\n".join(lines) + "\n")
-    # the issue's cases: one rule (and its figure) for a key that only one rule reads
+    # the issue's cases: one rule (and what reads its tables) for a key one rule reads
     assert report["identification.min_group_size"][0] == {"identification_synthetic_summarise"}
     assert report["identification.references"][0] == {"identification_realdata_plot"}
     assert report["plot.dpi"][0] >= {"lee2021_scalar_plot_fig1", "identification_realdata_plot"}
+    assert not report["lee2021.scalar.chunk_iterations"][1]  # a memory knob reruns nothing
+    # and the command line agrees with the in-process dry run, on two of them
+    for key in ("identification.min_group_size", "loop.tau"):
+        cfg = edited(config, key, report[key][2])
+        assert _plan(small_run, cfg, tmp_path) == report[key][1], key
 
 
 def test_an_old_config_is_refused_naming_the_old_and_new_keys():

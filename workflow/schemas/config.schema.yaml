@@ -398,7 +398,9 @@ properties:
               <id>_trial<k>.csv/.parquet); not from the paper. The folder is only read: it
               must not be, contain or lie inside an output folder (results/, logs/,
               benchmarks/, .snakemake/), and the analysis reruns when a file is added,
-              removed or changed in it.
+              removed or changed in it. A relative path resolves against the working
+              directory: the checkout for `snakemake -j2` (the README's command and CI's
+              reproduction), the folder given by `-d` otherwise.
             type: string
             minLength: 1
             default: synthetic
@@ -807,7 +809,11 @@ properties:
               data/hbedb_sample (the 15 eyes-open firm trials of subjects 1-5, with the
               metadata of all their 60 trials); the full download (1,930 trials) works
               too. The folder is only read: it must not be, contain or lie inside an
-              output folder.
+              output folder. A relative path resolves against the working directory:
+              the checkout for `snakemake -j2` (the README's command and CI's
+              reproduction, where data/hbedb_sample is the shipped sample), the folder
+              given by `-d` otherwise (link or copy data/ there, or give an absolute
+              path).
             type: string
             minLength: 1
             default: data/hbedb_sample

@@ -245,7 +245,7 @@ def _masani_examples(cfg: Mapping[str, Any], workdir: Path) -> Iterator[str]:
         if ex["noise_setting"] >= n_settings:
             yield (
                 f"config key '{where}.noise_setting' is {ex['noise_setting']}, but there are "
-                f"only {n_settings} noise settings"
+                f"only {n_settings} noise settings, numbered 0 to {n_settings - 1}"
             )
     if sim["examples"]["window"] > sim["run"]["duration"]:
         yield (
