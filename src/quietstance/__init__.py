@@ -27,6 +27,9 @@ Models (:mod:`quietstance.models`)
    models.pendulum_loop.closed_loop_noise_responses      -- theta and T per unit of each noise
    models.pendulum_loop.neural_pid                       -- PID(s) = Kp + Ki/s + Kd D(s)
    models.pendulum_loop.nms                              -- neuromuscular filter wn^2 / (s + wn)^2
+   models.neuromuscular.nms_response                     -- NMS(s) for any 1/wn
+   models.neuromuscular.nms_state_space                  -- its realisation (y, y')
+   models.neuromuscular.nms_discrete                     -- its ZOH lfilter coefficients
    models.pendulum_loop.derivative                       -- D(s) = s or N s / (s + N)
    models.pendulum_loop.derivative_coefficient           -- N of a derivative form
    models.double_pendulum.DoublePendulum                 -- the two-link body, M(q), C, G

@@ -4,11 +4,13 @@ Tools layer: imports NumPy and :func:`scipy.linalg.expm`; knows no study.
 
 The simulator and the controller identification each need the zero-order-hold
 discretisation of the neuromuscular filter as ``lfilter`` coefficients, once per
-1/wn. ``scipy.signal`` computes it (``ss2tf``, ``cont2discrete``), but importing it
-costs about a second per process (its array-API wrappers parse every docstring), which
-is most of a short job's start-up. These functions perform the same operations in the
-same order as SciPy 1.17's, so they return the same bits (a test compares them, value
-by value, over a grid of filters and random systems).
+1/wn (:func:`quietstance.models.neuromuscular.nms_discrete`), and the simulator that of
+its whole loop (:func:`zoh_ss`). ``scipy.signal`` computes them (``ss2tf``,
+``cont2discrete``), but importing it costs about a second per process (its array-API
+wrappers parse every docstring), which is most of a short job's start-up. These
+functions perform the same operations in the same order as SciPy 1.17's, so they return
+the same bits (a test compares them, value by value, over a grid of filters and random
+systems).
 """
 
 from __future__ import annotations
@@ -116,3 +118,42 @@ def zoh_tf(num: ArrayLike, den: ArrayLike, dt: float) -> tuple[FloatArray, Float
     em = np.vstack((np.hstack((a, b)), np.zeros((1, k))))
     ms = expm(dt * em)[: k - 1, :]
     return ss2tf(ms[:, : k - 1], ms[:, k - 1 :], c, d)
+
+
+def zoh_ss(a: ArrayLike, b: ArrayLike, dt: float) -> tuple[FloatArray, FloatArray]:
+    """Discretise a batch of state-space systems with a zero-order hold.
+
+    Phi = e^{A dt} and Gamma = int_0^dt e^{A s} ds B, the upper blocks of
+    e^{[A B; 0 0] dt} (one :func:`scipy.linalg.expm` call for the whole batch).
+
+    Parameters
+    ----------
+    a : array_like, shape (batch, n, n)
+        State matrices.
+    b : array_like, shape (batch, n, m)
+        Input matrices.
+    dt : float
+        Step (s), > 0.
+
+    Returns
+    -------
+    phi : ndarray, shape (batch, n, n)
+        Discrete state matrices.
+    gamma : ndarray, shape (batch, n, m)
+        Discrete input matrices.
+
+    Examples
+    --------
+    >>> phi, gam = zoh_ss([[[-1.0]]], [[[1.0]]], 0.1)  # 1 / (s + 1)
+    >>> round(float(phi[0, 0, 0]), 12), round(float(gam[0, 0, 0]), 12)  # e^-0.1, 1 - e^-0.1
+    (0.904837418036, 0.095162581964)
+    """
+    a = np.asarray(a, dtype=float)
+    b = np.asarray(b, dtype=float)
+    bsz, n, _ = a.shape
+    m = b.shape[2]
+    aug = np.zeros((bsz, n + m, n + m))
+    aug[:, :n, :n] = a
+    aug[:, :n, n:] = b
+    e = expm(aug * dt)
+    return e[:, :n, :n], e[:, :n, n:]

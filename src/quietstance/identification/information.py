@@ -1,12 +1,15 @@
 """How far unperturbed sway can tell a delayed PID loop's gains apart: the Cramer-Rao bound.
 
-Tools layer: imports NumPy; knows no study. The model is :mod:`.controller`'s model 2.
+Tools layer: imports NumPy and :mod:`quietstance.models.neuromuscular`; knows no study.
+The model is :mod:`.controller`'s model 2.
 """
 
 from __future__ import annotations
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+from ..models.neuromuscular import nms_response
 
 __all__ = ["controller_information"]
 
@@ -59,8 +62,7 @@ def controller_information(
     """
     w = np.geomspace(1e-4, 1e3, 20_000) if omega is None else np.asarray(omega, dtype=float)
     s = 1j * w
-    wn = 1.0 / inv_omega_n
-    nd = wn * wn / (s + wn) ** 2 * np.exp(-s * tau)
+    nd = nms_response(s, inv_omega_n) * np.exp(-s * tau)
     g = np.stack([np.ones_like(s), s, nd, nd / s, nd * s])
     c = gains["k"] + gains["b"] * s + nd * (gains["kp"] + gains["ki"] / s + gains["kd"] * s)
     weight = 1.0 / np.abs(inertia * s * s - mgh + c) ** 2

@@ -1,6 +1,6 @@
 """The delayed-PID inverted-pendulum loop of quiet standing (Masani et al. 2014, Fig. 1).
 
-Tools layer: imports NumPy and the private argument checks; knows no study.
+Tools layer: imports NumPy and :mod:`.neuromuscular`; knows no study.
 
 Plant (the linearised Eq. A.1)::
 
@@ -28,6 +28,8 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+from .neuromuscular import nms_response
 
 __all__ = [
     "LoopGains",
@@ -258,6 +260,10 @@ def nms(gains: LoopGains, s: ArrayLike, elementwise: bool = False) -> NDArray[np
     ndarray of complex
         NMS(s) (dimensionless).
 
+    See Also
+    --------
+    quietstance.models.neuromuscular.nms_response : the filter itself, for any 1/wn.
+
     Examples
     --------
     >>> g = LoopGains(kp=0, ki=0, kd=0, k=0, b=0, tau=0.08, inv_omega_n=0.1,
@@ -265,9 +271,7 @@ def nms(gains: LoopGains, s: ArrayLike, elementwise: bool = False) -> NDArray[np
     >>> abs(nms(g, [10j])[0]).round(3)  # |NMS(j wn)| = 1/2
     np.float64(0.5)
     """
-    p = _expand(gains, elementwise)
-    wn = 1.0 / p["inv_omega_n"]
-    return wn**2 / (np.asarray(s, dtype=complex) + wn) ** 2
+    return nms_response(s, _expand(gains, elementwise)["inv_omega_n"])
 
 
 def loop_gain(gains: LoopGains, s: ArrayLike, elementwise: bool = False) -> NDArray[np.complex128]:
