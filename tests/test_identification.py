@@ -26,9 +26,10 @@ from quietstance.identification.grid_fits import (
 )
 from quietstance.identification.information import controller_information
 from quietstance.models.double_pendulum import semi_implicit_from_continuous
+from quietstance.models.neuromuscular import nms_discrete
 from quietstance.posturography import Differentiator
 from quietstance.simulation.batch import BatchSystems, simulate_batch
-from quietstance.simulation.kernel import QUANTITIES, _nms_filter
+from quietstance.simulation.kernel import QUANTITIES
 from quietstance.studies.identification.synthetic import simulate_subject
 from quietstance.studies.identification.tables import group_comparison, per_mgh
 from quietstance.studies.identification.truth import true_values
@@ -77,7 +78,7 @@ def _white_trials(n_trials: int, seconds: float, seed: int = 1):
 def test_the_nms_filter_is_the_simulators_zero_order_hold_discretisation():
     for inv_wn, fs in ((0.1, 100.0), (0.15, 1000.0), (0.07, 250.0)):
         b, a = nms_filter(inv_wn, fs)
-        kb, ka = _nms_filter(inv_wn, 1.0 / fs)
+        kb, ka = nms_discrete(inv_wn, 1.0 / fs, form="state_space")
         np.testing.assert_allclose(b, kb, atol=1e-14)
         np.testing.assert_allclose(a, ka, atol=1e-14)
 

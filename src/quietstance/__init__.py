@@ -64,9 +64,15 @@ Simulation (:mod:`quietstance.simulation`)
 .. autosummary::
 
    simulation.kernel.QUANTITIES           -- simulated quantities and SI units
-   simulation.kernel.SOURCES              -- the three noise sources
-   simulation.kernel.ou_innovations       -- draws of the unit OU noises
-   simulation.kernel.ou_from_innovations  -- the OU noises (NumPy reference)
+   simulation.kernel.SystemCoefficients   -- one system's discrete coefficients
+   simulation.kernel.NoiseInputs          -- one system's unit noises
+   simulation.kernel.RunSettings          -- what a batch's runs share
+   simulation.kernel.Accumulators         -- the sums the kernel accumulates
+   simulation.kernel.discretised_loop     -- the loop's exact ZOH matrices
+   simulation.kernel.run_system           -- the compiled loop of one system
+   simulation.noise.SOURCES               -- the three noise sources
+   simulation.noise.ou_innovations        -- draws of the unit OU noises
+   simulation.noise.ou_from_innovations   -- the OU noises (NumPy reference)
    simulation.batch.BatchSystems          -- a batch of systems
    simulation.batch.SimulationResult      -- per-source covariances and examples
    simulation.batch.simulate_batch        -- simulate a batch, three sources each

@@ -1,7 +1,8 @@
 """Simulation of the delayed-PID pendulum loop: compiled kernel, batch API and plans.
 
-Tools layer: knows no study. Four modules, one per level:
+Tools layer: knows no study. Five modules, one per level:
 
+- :mod:`.noise` -- the three unit noise sources: their draws and OU recursion;
 - :mod:`.kernel` -- the exact discretisation and the compiled (Numba) time loop;
 - :mod:`.batch` -- :func:`simulate_batch`: a batch of systems, each with its three unit
   noise sources, reduced to per-source covariances of every quantity;
@@ -12,8 +13,9 @@ Tools layer: knows no study. Four modules, one per level:
 """
 
 from .batch import BatchSystems, SimulationResult, simulate_batch
-from .kernel import QUANTITIES, SOURCES, ou_from_innovations, ou_innovations
+from .kernel import QUANTITIES
 from .mix import covariance_array, mix_rms, mix_rms_batch
+from .noise import SOURCES, ou_from_innovations, ou_innovations
 from .plan import (
     KEY_COLUMNS,
     PLAN_COLUMNS,

@@ -1,7 +1,7 @@
 """Batched time-domain simulation of the delayed-PID pendulum loop, with exact RMS mixing.
 
-Tools layer: imports NumPy, :mod:`.kernel`, :mod:`quietstance.posturography` and
-:mod:`quietstance.rng`; knows no study.
+Tools layer: imports NumPy, :mod:`.kernel`, :mod:`.noise`, :mod:`quietstance.models`,
+:mod:`quietstance.posturography` and :mod:`quietstance.rng`; knows no study.
 
 Linearity is used twice. Each system is simulated once per noise source (three "paths",
 each driven by one unit-variance noise), and instead of RMS values the simulator
@@ -37,16 +37,19 @@ import numpy as np
 
 from .._checks import array, integer, real
 from ..models.body import STANDARD_GRAVITY
+from ..models.neuromuscular import nms_discrete
 from ..posturography import Differentiator
 from ..rng import make_rng
 from .kernel import (
     QUANTITIES,
-    _continuous_core,
-    _discretise,
-    _nms_filter,
-    _run_system,
-    ou_innovations,
+    Accumulators,
+    NoiseInputs,
+    RunSettings,
+    SystemCoefficients,
+    discretised_loop,
+    run_system,
 )
+from .noise import ou_innovations
 
 __all__ = ["BatchSystems", "SimulationResult", "simulate_batch"]
 
@@ -276,127 +279,204 @@ def simulate_batch(
     True
     """
     dt = real("dt", dt, minimum=0, strict=True)
+    example_stride = integer("example_stride", example_stride, minimum=1)
+    delay, n_transient, n_steps = _steps(systems, dt, duration, transient)
+    filtered = _derivative_form(systems)
+    noise_taus = _check_noise(systems.size, noise_taus, keys, noise_values)
+    derivative_n = np.asarray(systems.derivative_n, dtype=float)
+    phi, gam = discretised_loop(
+        systems.inv_omega_n,
+        systems.m * systems.g * systems.h,
+        systems.k,
+        systems.b,
+        systems.inertia,
+        systems.derivative_n if filtered else None,
+        dt,
+    )
+    settings = RunSettings(
+        filtered=filtered,
+        rates=_check_rates(rates),
+        sos=_smoothing(differentiator, rates, dt),
+        dt=dt,
+        n_transient=n_transient,
+        ex_stride=max(1, int(example_stride)),
+    )
+    active = np.ones(3, dtype=np.bool_) if sources is None else np.array(sources, dtype=np.bool_)
+    if active.shape != (3,):
+        raise ValueError(f"sources must be three booleans (n1, n2, n3); got {sources!r}")
+    n_ex = int(round(example_window / dt)) // max(1, example_stride)
+    wanted = {int(e) for e in example_systems}
+    fields = {
+        name: np.asarray(getattr(systems, name), dtype=float)
+        for name in ("h", "m", "inertia", "kp", "ki", "kd", "k", "b", "inv_omega_n")
+    }
+    nms_cache: dict[float, tuple[np.ndarray, np.ndarray]] = {}
+    cov = np.empty((systems.size, len(QUANTITIES), 3, 3))
+    examples: dict[int, np.ndarray] = {}
+    progress = _Progress(label, systems.size, progress_every)
+    for bi in range(systems.size):
+        if noise_values is not None:
+            noise = _given_noise(noise_values[bi], bi, n_steps, active)
+        else:
+            xi = ou_innovations(make_rng(seed, stream, *keys[bi]), n_steps)
+            ou_a = np.exp(-dt / noise_taus[bi])
+            noise = NoiseInputs(xi, ou_a, np.sqrt(1.0 - ou_a**2), active)
+        iw = float(fields["inv_omega_n"][bi])
+        if iw not in nms_cache:
+            nms_cache[iw] = nms_discrete(iw, dt, form="state_space")
+        acc = Accumulators(
+            gram=np.zeros((len(QUANTITIES), 3, 3)),
+            sums=np.zeros((len(QUANTITIES), 3)),
+            examples=np.zeros((len(QUANTITIES), 3, n_ex if bi in wanted else 0)),
+        )
+        system = _coefficients(
+            fields,
+            bi,
+            systems.g,
+            derivative_n[bi] if filtered else 0.0,
+            int(delay[bi]),
+            (phi[bi], gam[bi]),
+            nms_cache[iw],
+        )
+        run_system(system, noise, settings, acc)
+        cov[bi] = _covariance(acc, n_steps - n_transient, settings.rates)
+        if bi in wanted:
+            examples[bi] = acc.examples
+        progress.update(bi + 1)
+    return SimulationResult(
+        cov=cov, examples=examples, example_time=np.arange(n_ex) * dt * max(1, example_stride)
+    )
+
+
+def _steps(
+    systems: BatchSystems, dt: float, duration: float, transient: float
+) -> tuple[np.ndarray, int, int]:
+    """Check the batch and lengths; return the delays (steps), the transient's and all steps."""
     duration = real("duration", duration, minimum=0, strict=True)
     transient = real("transient", transient, minimum=0)
-    example_stride = integer("example_stride", example_stride, minimum=1)
     if systems.size == 0:
         raise ValueError("simulate_batch: the batch has no systems")
-    bsz = systems.size
     tau = np.asarray(systems.tau, dtype=float)
     delay = np.round(tau / dt).astype(int)
     if np.any(np.abs(delay * dt - tau) > 1e-9 * np.maximum(tau, 1.0)) or np.any(delay < 1):
         raise ValueError(f"tau / dt must be a positive integer; tau = {np.unique(tau)}, dt = {dt}")
     n_transient = int(round(transient / dt))
-    n_steps = n_transient + int(round(duration / dt))
-    dn = np.asarray(systems.derivative_n, dtype=float)
-    filt = np.isfinite(dn)
+    return delay, n_transient, n_transient + int(round(duration / dt))
+
+
+def _derivative_form(systems: BatchSystems) -> bool:
+    """Return True for the filtered derivative, False for the ideal; refuse a mixed batch."""
+    filt = np.isfinite(np.asarray(systems.derivative_n, dtype=float))
     if filt.any() and not filt.all():
         raise ValueError("a batch must use one derivative form (ideal or filtered) throughout")
-    filtered = bool(filt.all())
-    if noise_values is None:
-        if keys is None or noise_taus is None or len(keys) != bsz:
-            raise ValueError("give noise_taus and one key per system, or noise_values")
-        noise_taus = array("noise_taus", noise_taus, ndim=2, minimum=0, strict=True)
-        if noise_taus.shape != (bsz, 3):
-            raise ValueError(f"noise_taus must have shape {(bsz, 3)}; got {noise_taus.shape}")
-    a_c, bu_c = _continuous_core(systems, filtered)
-    phi, gam = _discretise(a_c, bu_c, dt)
+    return bool(filt.all())
+
+
+def _check_noise(
+    bsz: int,
+    noise_taus: np.ndarray | None,
+    keys: Sequence[Sequence[int | str]] | None,
+    noise_values: Sequence[np.ndarray] | None,
+) -> np.ndarray | None:
+    """Check the noise arguments against the batch; return the checked time constants."""
+    if noise_values is not None:
+        return None
+    if keys is None or noise_taus is None or len(keys) != bsz:
+        raise ValueError("give noise_taus and one key per system, or noise_values")
+    noise_taus = array("noise_taus", noise_taus, ndim=2, minimum=0, strict=True)
+    if noise_taus.shape != (bsz, 3):
+        raise ValueError(f"noise_taus must have shape {(bsz, 3)}; got {noise_taus.shape}")
+    return noise_taus
+
+
+def _check_rates(rates: bool) -> bool:
+    """Refuse a ``rates`` that is not a bool."""
     if not isinstance(rates, (bool, np.bool_)):
         raise ValueError(f"simulate_batch: rates must be True or False; got {rates!r}")
-    if rates:
-        if differentiator is None:
-            raise ValueError("simulate_batch: give a differentiator for the rate quantities")
-        sos = differentiator.sos(1.0 / dt)
-    else:
-        sos = np.zeros((1, 6))  # not used: no quantity is differentiated
-    q_count = len(QUANTITIES)
-    cov = np.empty((bsz, q_count, 3, 3))
-    n_ex = int(round(example_window / dt)) // max(1, example_stride)
-    wanted = {int(e) for e in example_systems}
-    examples: dict[int, np.ndarray] = {}
-    nms_cache: dict[float, tuple[np.ndarray, np.ndarray]] = {}
-    f = {
-        name: np.asarray(getattr(systems, name), dtype=float)
-        for name in ("h", "m", "inertia", "kp", "ki", "kd", "k", "b", "inv_omega_n")
-    }
-    active = np.ones(3, dtype=np.bool_) if sources is None else np.array(sources, dtype=np.bool_)
-    if active.shape != (3,):
-        raise ValueError(f"sources must be three booleans (n1, n2, n3); got {sources!r}")
-    started = time.perf_counter()
-    last = started
-    for bi in range(bsz):
-        if noise_values is not None:
-            xi = np.ascontiguousarray(noise_values[bi], dtype=float)
-            if xi.shape != (n_steps + 1, 3):
-                raise ValueError(f"noise_values[{bi}] must have shape {(n_steps + 1, 3)}")
-            ou_a, ou_c = np.zeros(3), np.ones(3)
-        else:
-            xi = ou_innovations(make_rng(seed, stream, *keys[bi]), n_steps)
-            ou_a = np.exp(-dt / noise_taus[bi])
-            ou_c = np.sqrt(1.0 - ou_a**2)
-        iw = float(f["inv_omega_n"][bi])
-        if iw not in nms_cache:
-            nms_cache[iw] = _nms_filter(iw, dt)
-        nb, na = nms_cache[iw]
-        gains = np.array(
-            [
-                f["kp"][bi],
-                f["ki"][bi],
-                f["kd"][bi],
-                f["k"][bi],
-                f["b"][bi],
-                dn[bi] if filtered else 0.0,
-            ]
-        )
-        mg = f["m"][bi] * systems.g
-        body = np.array([mg, mg * f["h"][bi], f["h"][bi], f["inertia"][bi]])
-        gram = np.zeros((q_count, 3, 3))
-        sums = np.zeros((q_count, 3))
-        ex = np.zeros((q_count, 3, n_ex if bi in wanted else 0))
-        _run_system(
-            phi[bi],
-            gam[bi, :, 0].copy(),
-            np.ascontiguousarray(gam[bi, :, 1:].T),
-            gains,
-            filtered,
-            body,
-            int(delay[bi]),
-            xi,
-            ou_a,
-            ou_c,
-            nb,
-            na,
-            sos,
-            dt,
-            n_transient,
-            gram,
-            sums,
-            ex,
-            max(1, int(example_stride)),
-            active,
-            bool(rates),
-        )
-        count = n_steps - n_transient
-        for i, j in ((1, 0), (2, 0), (2, 1)):
-            gram[:, i, j] = gram[:, j, i]
-        mean = sums / count
-        cov[bi] = gram / count - mean[:, :, None] * mean[:, None, :]
-        if not rates:
-            cov[bi, 2:] = np.nan
-            ex[2:] = np.nan
-        if bi in wanted:
-            examples[bi] = ex
+    return bool(rates)
+
+
+def _smoothing(differentiator: Differentiator | None, rates: bool, dt: float) -> np.ndarray:
+    """Return the differentiator's sections at 1/dt (a placeholder without rates)."""
+    if not rates:
+        return np.zeros((1, 6))  # not used: no quantity is differentiated
+    if differentiator is None:
+        raise ValueError("simulate_batch: give a differentiator for the rate quantities")
+    return differentiator.sos(1.0 / dt)
+
+
+def _given_noise(values: np.ndarray, bi: int, n_steps: int, active: np.ndarray) -> NoiseInputs:
+    """Return given unit noises as the kernel's input (passed through unchanged)."""
+    xi = np.ascontiguousarray(values, dtype=float)
+    if xi.shape != (n_steps + 1, 3):
+        raise ValueError(f"noise_values[{bi}] must have shape {(n_steps + 1, 3)}")
+    return NoiseInputs(xi, np.zeros(3), np.ones(3), active)
+
+
+def _coefficients(
+    fields: dict[str, np.ndarray],
+    bi: int,
+    g: float,
+    derivative_n: float,
+    delay: int,
+    matrices: tuple[np.ndarray, np.ndarray],
+    nms: tuple[np.ndarray, np.ndarray],
+) -> SystemCoefficients:
+    """Return system ``bi``'s coefficients for the kernel.
+
+    Its discrete matrices (Phi, Gamma), gains, body, delay (steps) and NMS filter (b, a).
+    """
+    phi, gam = matrices
+    mg = fields["m"][bi] * g
+    return SystemCoefficients(
+        phi=phi,
+        gam_u=gam[:, 0].copy(),
+        gam_n=np.ascontiguousarray(gam[:, 1:].T),
+        kp=float(fields["kp"][bi]),
+        ki=float(fields["ki"][bi]),
+        kd=float(fields["kd"][bi]),
+        k=float(fields["k"][bi]),
+        b=float(fields["b"][bi]),
+        derivative_n=float(derivative_n),
+        mg=float(mg),
+        mgh=float(mg * fields["h"][bi]),
+        h=float(fields["h"][bi]),
+        inertia=float(fields["inertia"][bi]),
+        delay=delay,
+        nms_b=nms[0],
+        nms_a=nms[1],
+    )
+
+
+def _covariance(acc: Accumulators, count: int, rates: bool) -> np.ndarray:
+    """Return the (Q, 3, 3) covariances from the kernel's sums (NaN for absent rates)."""
+    gram = acc.gram
+    for i, j in ((1, 0), (2, 0), (2, 1)):
+        gram[:, i, j] = gram[:, j, i]
+    mean = acc.sums / count
+    cov = gram / count - mean[:, :, None] * mean[:, None, :]
+    if not rates:
+        cov[2:] = np.nan
+        acc.examples[2:] = np.nan
+    return cov
+
+
+class _Progress:
+    """Log a batch's progress every so many seconds of wall time, and at its end."""
+
+    def __init__(self, label: str, total: int, every: float) -> None:
+        self.label, self.total, self.every = label, total, every
+        self.started = self.last = time.perf_counter()
+
+    def update(self, done: int) -> None:
         now = time.perf_counter()
-        if now - last >= progress_every or bi == bsz - 1:
+        if now - self.last >= self.every or done == self.total:
             log.info(
                 "%s: %d/%d systems (%.0f%%) in %.0f s",
-                label,
-                bi + 1,
-                bsz,
-                100.0 * (bi + 1) / bsz,
-                now - started,
+                self.label,
+                done,
+                self.total,
+                100.0 * done / self.total,
+                now - self.started,
             )
-            last = now
-    return SimulationResult(
-        cov=cov, examples=examples, example_time=np.arange(n_ex) * dt * max(1, example_stride)
-    )
+            self.last = now

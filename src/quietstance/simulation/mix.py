@@ -18,7 +18,7 @@ import pandas as pd
 from numpy.typing import ArrayLike
 
 from .._checks import array
-from .kernel import SOURCES
+from .noise import SOURCES
 from .plan import REPORT_UNITS
 
 __all__ = ["covariance_array", "mix_rms", "mix_rms_batch"]

@@ -26,7 +26,8 @@ from .._checks import array, real
 from ..posturography import Differentiator
 from ..rng import value_key
 from .batch import BatchSystems, simulate_batch
-from .kernel import QUANTITIES, SOURCES
+from .kernel import QUANTITIES
+from .noise import SOURCES
 
 __all__ = [
     "KEY_COLUMNS",

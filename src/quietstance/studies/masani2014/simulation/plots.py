@@ -16,7 +16,7 @@ import pandas as pd
 from matplotlib.figure import Figure
 
 from ....plotting import p_text, plt
-from ....simulation.kernel import SOURCES
+from ....simulation.noise import SOURCES
 
 __all__ = ["plot_fig4", "plot_fig5", "plot_screening", "plot_sensitivity", "plot_sway"]
 
