@@ -144,6 +144,14 @@ Identification (:mod:`quietstance.identification`)
    identification.controller.pid_nms_regressors      -- the delayed PID regressors
    identification.controller.fit_delayed_pid         -- model 2 by OLS or instruments
    identification.controller.ControllerFit           -- model 2 estimate
+   identification.regressors.delay_steps             -- tau fs as whole samples
+   identification.regressors.delayed_pid_columns     -- model 2's regressor columns
+   identification.gram.ControllerFit                 -- model 2 estimate (defined here)
+   identification.gram.FitSetup                      -- methods, first sample, lags
+   identification.gram.fit_setup                     -- check a fit's method and lags
+   identification.gram.gram_of_parts                 -- the Gram matrix over trials
+   identification.gram.fit_from_gram                 -- OLS and IV from it, any weights
+   identification.gram.solve_normal                  -- normal equations and residual
    identification.information.controller_information -- Cramer-Rao information per second
    identification.grid_fits.fit_delayed_pid_grid     -- model 2 over a sensor-noise grid
    identification.grid_fits.fit_delay_free_grid      -- model 1 over a sensor-noise grid

@@ -11,6 +11,8 @@ Tools layer: knows no study.
   pendulum, its gains by Eq. (13);
 - :mod:`.controller` -- Masani et al.'s delayed PID with the neuromuscular filter,
   identified from lean and torque by OLS and lagged instruments;
+- :mod:`.regressors` -- that model's regressors, in one compiled pass;
+- :mod:`.gram` -- the Gram-matrix engine its fits solve from;
 - :mod:`.information` -- the Cramer-Rao information of that loop: how far sway can
   tell its gains apart;
 - :mod:`.grid_fits` -- both models' fits over a grid of sensor noise by

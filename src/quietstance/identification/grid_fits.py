@@ -1,7 +1,7 @@
 """Fits over a grid from one pass over the data: sensor noise (both models), 1/wn (model 2).
 
-Tools layer: imports NumPy, :mod:`.controller`, :mod:`.delay_free` and :mod:`.linear`;
-knows no study.
+Tools layer: imports NumPy, :mod:`.gram`, :mod:`.regressors`, :mod:`.delay_free` and
+:mod:`.linear`; knows no study.
 
 Sensor noise adds to the signals: in each cell of a grid the measured lean is
 theta = theta_0 + s_laser z_laser and the torque T = T_0 + s_cop z_cop. Both models'
@@ -24,23 +24,17 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._checks import integer, real
-from .controller import (
-    GAINS,
+from .delay_free import _states, delay_free_gains
+from .gram import (
     ControllerFit,
     FloatArray,
-    _delay_steps,
-    _enough_instruments,
-    _fit_cell,
-    _gram,
-    _layout,
-    _lean,
-    _methods,
-    _nms_filter,
-    _regressors,
-    _solve,
+    fit_from_gram,
+    fit_setup,
+    gram_of_parts,
+    solve_normal,
 )
-from .delay_free import _states, delay_free_gains
 from .linear import autocorrelation, cr_estimate
+from .regressors import GAINS, delayed_pid_columns
 
 __all__ = ["fit_delay_free_grid", "fit_delayed_pid_grid", "scan_inv_omega_n"]
 
@@ -117,20 +111,20 @@ def fit_delayed_pid_grid(
     >>> bool(np.isclose(noisy.gains["k"], fits[1]["ols"].gains["k"], rtol=1e-9))
     True
     """
-    methods = _methods(method)
-    start, lags_th, lags_tq = _layout(fs, tau, discard_s, theta_lags, torque_lags)
-    _enough_instruments(methods, lags_th, lags_tq)
+    methods, start, lags_th, lags_tq = fit_setup(
+        method, fs, tau, discard_s, theta_lags, torque_lags
+    )
     if len(theta_parts) != len(torque_parts) or not theta_parts:
         raise ValueError("give one set of torque parts per set of lean parts, at least one trial")
     th = [np.atleast_2d(np.asarray(x, dtype=float)) for x in theta_parts]
     tq = [np.atleast_2d(np.asarray(x, dtype=float)) for x in torque_parts]
     lags = (lags_th, lags_tq) if "iv" in methods else None
-    gram, n_used, (p, q) = _gram(th, tq, fs, tau, inv_omega_n, start, lags)
+    gram, n_used, (p, q) = gram_of_parts(th, tq, fs, tau, inv_omega_n, start, lags)
     cells = []
     lean = _weights([a for a, _ in weights], p, "lean")
     torque = _weights([b for _, b in weights], q, "torque")
     for a_arr, b_arr in zip(lean, torque, strict=True):
-        fits = _fit_cell(
+        fits = fit_from_gram(
             gram,
             (a_arr, b_arr),
             (len(lags_th), len(lags_tq)),
@@ -279,8 +273,7 @@ def scan_inv_omega_n(
     candidates = [real("1/wn candidate", g, minimum=0, strict=True) for g in grid]
     if not candidates:
         raise ValueError("give at least one candidate 1/wn")
-    start, _, _ = _layout(fs, tau, discard_s, None, ())
-    n_delay = _delay_steps(tau, fs)
+    start = fit_setup("ols", fs, tau, discard_s, None, ()).start
     if len(thetas) != len(torques) or not thetas:
         raise ValueError("give one torque series per lean series, at least one trial")
     # one Gram matrix of [theta, theta', the three delayed columns of each candidate, T]:
@@ -296,11 +289,9 @@ def scan_inv_omega_n(
             raise ValueError(f"trial {t}: the torque is not finite")
         # [theta, theta', delayed(1st candidate), delayed(2nd), ..., T], written in place
         w = np.empty((th.size, 3 + 3 * len(candidates)), order="F")  # column by column
-        lean = _lean(th)
         for i, g in enumerate(candidates):
-            b, a = _nms_filter(g, fs)
             cols = slice(0, 5) if i == 0 else slice(2 + 3 * i, 5 + 3 * i)
-            _regressors(lean, n_delay, 1.0 / fs, *b, a[1], a[2], w[:, cols], i == 0)
+            delayed_pid_columns(th, fs, tau, g, w[:, cols], i == 0)
         w[:, -1] = tq
         w = w[start:]
         w -= np.ones(len(w)) @ w / len(w)
@@ -311,6 +302,6 @@ def scan_inv_omega_n(
     for i in range(len(candidates)):
         idx = [0, 1, 2 + 3 * i, 3 + 3 * i, 4 + 3 * i]
         xtx, xty, yty = gram[np.ix_(idx, idx)], gram[idx, -1], gram[-1, -1]
-        _, sigma2 = _solve(xtx, xty, xtx, xty, yty, n_used - k - len(thetas))
+        _, sigma2 = solve_normal(xtx, xty, xtx, xty, yty, n_used - k - len(thetas))
         sds[i] = np.sqrt(sigma2)
     return float(candidates[int(np.argmin(sds))]), sds
