@@ -286,8 +286,8 @@ Identification from sway (:mod:`quietstance.studies.identification`)
 
    studies.identification.synthetic.simulate_subject      -- a subject's sway, no sensor noise
    studies.identification.synthetic.changed_subjects      -- the variant's new controllers
-   studies.identification.synthetic.identify_trials       -- both models, both estimators
-   studies.identification.synthetic.identify_grid         -- the same over a sensor-noise grid
+   studies.identification.fits.identify_trials            -- both models, both estimators
+   studies.identification.fits.identify_grid              -- the same over a sensor-noise grid
    studies.identification.synthetic.identify_subject      -- over designs, lengths, sensor noise
    studies.identification.truth.true_values               -- what each quantity should be
    studies.identification.truth.identifiability           -- Cramer-Rao SE of each gain

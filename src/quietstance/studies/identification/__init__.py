@@ -8,6 +8,8 @@ unbiased under measurement noise. Neither paper checks one against the other.
 - :mod:`.synthetic` -- simulate each subject's trials, add sensor noise over a grid,
   identify the controller by both models and both estimators
   (:mod:`quietstance.identification.controller`), and score it against the truth;
+- :mod:`.fits` -- both models by both estimators from one set of trials, or over a
+  sensor-noise grid;
 - :mod:`.truth` -- each subject's true values and the Cramer-Rao identifiability of
   each gain;
 - :mod:`.tables` -- the error summaries, the delay-free model's bias, the Cramer-Rao

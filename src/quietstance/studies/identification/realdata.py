@@ -2,7 +2,7 @@
 
 Studies layer: imports the tools (:mod:`quietstance.recordings.hbedb`,
 :mod:`quietstance.models.body`), the Masani study's force-plate COM estimate, the
-synthetic study's :func:`~.synthetic.identify_trials` and pandas.
+study's :func:`~.fits.identify_trials` and pandas.
 
 Per subject, the selected trials are pooled: the lean is the force-plate COM estimate
 (the configured estimator, :func:`quietstance.studies.masani2014.experiment.analysis.
@@ -26,7 +26,7 @@ from ...models.body import STANDARD_GRAVITY, anthropometry
 from ...recordings.checks import Plausibility
 from ...recordings.hbedb import HBEDBFolder, hbedb_subjects, read_hbedb_trial
 from ..masani2014.experiment.analysis import estimate_com
-from .synthetic import identify_trials
+from .fits import identify_trials
 
 __all__ = ["identify_hbedb", "normalised_summary"]
 
@@ -56,7 +56,7 @@ def identify_hbedb(
     inv_omega_n_grid : sequence of float
         Candidate 1/wn values (s).
     method1, method2 : mapping
-        As :func:`~.synthetic.identify_trials`.
+        As :func:`~.fits.identify_trials`.
     com_estimator : {"lowpass", "integration"}
         The force-plate COM estimator.
     min_duration : float

@@ -1,8 +1,8 @@
 """Identify each synthetic subject's controller from simulated, sensor-noisy sway.
 
-Studies layer: imports the tools (:mod:`quietstance.identification.controller`,
+Studies layer: imports the tools (:mod:`quietstance.identification.grid_fits`,
 :mod:`quietstance.models.body`, :mod:`quietstance.rng`), the Masani study's cohort
-recorder and pandas.
+recorder, this study's fits (:mod:`.fits`) and pandas.
 
 For each subject of a cohort (:func:`quietstance.studies.masani2014.experiment.cohort.
 draw_cohort`), each process-noise design and each trial length:
@@ -21,8 +21,8 @@ draw_cohort`), each process-noise design and each trial length:
   sensor noise and kept for the other cells; tau is known;
 * model 1 (delay-free, Lee et al.) and model 2 (delayed PID with the NMS filter) are
   estimated by OLS and by the correlation estimator (CR(m) from lag 2 for model 1, the
-  lagged-instrument estimator for model 2), and every estimate is scored against its
-  true value (:func:`.truth.true_values`).
+  lagged-instrument estimator for model 2; :func:`.fits.identify_grid`), and every
+  estimate is scored against its true value (:func:`.truth.true_values`).
 """
 
 from __future__ import annotations
@@ -33,36 +33,17 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from ...identification.controller import GAINS
-from ...identification.grid_fits import (
-    fit_delay_free_grid,
-    fit_delayed_pid_grid,
-    scan_inv_omega_n,
-)
+from ...identification.grid_fits import scan_inv_omega_n
 from ...models.body import STANDARD_GRAVITY, anthropometry
 from ...rng import make_rng
 from ..masani2014.experiment.cohort import record_subject
+from .fits import identify_grid
 from .truth import true_values
 
-__all__ = [
-    "DESIGNS",
-    "QUANTITIES",
-    "changed_subjects",
-    "identify_grid",
-    "identify_subject",
-    "identify_trials",
-    "simulate_subject",
-]
+__all__ = ["DESIGNS", "changed_subjects", "identify_subject", "simulate_subject"]
 
 DESIGNS = ("white", "cohort")
 """The process-noise designs (module doc)."""
-
-QUANTITIES = {
-    1: ("k_eff", "b_eff"),
-    2: ("k", "b", "kp", "ki", "kd", "k_plus_kp", "b_plus_kd"),
-}
-"""The quantities each model reports: model 1's effective stiffness and damping, model
-2's five gains and the two sums."""
 
 G = STANDARD_GRAVITY
 
@@ -183,180 +164,6 @@ def simulate_subject(
     return [t[["cop_ap", "laser_d"]] for t in trials]
 
 
-def identify_trials(
-    thetas: Sequence[np.ndarray],
-    torques: Sequence[np.ndarray],
-    *,
-    fs: float,
-    tau: float,
-    inv_omega_n: float,
-    mgh: float,
-    inertia: float,
-    method1: Mapping[str, Any],
-    method2: Mapping[str, Any],
-) -> list[dict[str, Any]]:
-    """Identify both models by both estimators from one set of trials.
-
-    Parameters
-    ----------
-    thetas, torques : sequence of ndarray
-        Per trial: lean (rad) and ankle torque (N m).
-    fs, tau, inv_omega_n : float
-        Sampling rate (Hz), delay and 1/wn (s) of model 2.
-    mgh, inertia : float
-        The anthropometric pendulum of model 1 (N m/rad, kg m^2).
-    method1 : mapping
-        ``m`` and ``first_lag`` of CR(m).
-    method2 : mapping
-        ``discard_s`` and ``torque_lags`` of the instrumental estimator.
-
-    Returns
-    -------
-    list of dict
-        One per (method, estimator, quantity): ``method``, ``estimator`` ("OLS" or
-        "CR"), ``quantity``, ``estimate``; model 2's rows also give ``se`` (the
-        estimator's own standard error).
-
-    Examples
-    --------
-    >>> rng = np.random.default_rng(0)
-    >>> theta = np.cumsum(rng.normal(0, 1e-4, 6000)); theta -= theta.mean()
-    >>> rows = identify_trials([theta], [600 * theta], fs=100.0, tau=0.08,
-    ...                        inv_omega_n=0.1, mgh=500.0, inertia=60.0,
-    ...                        method1={"m": 5, "first_lag": 2},
-    ...                        method2={"discard_s": 1.0, "torque_lags": [1, 2, 3]})
-    >>> sorted({(r["method"], r["estimator"]) for r in rows})
-    [(1, 'CR'), (1, 'OLS'), (2, 'CR'), (2, 'OLS')]
-    """
-    one = (
-        [[np.asarray(t, dtype=float)] for t in thetas],
-        [[np.asarray(t, dtype=float)] for t in torques],
-    )
-    return identify_grid(
-        *one,
-        [([1.0], [1.0])],
-        fs=fs,
-        tau=tau,
-        inv_omega_n=inv_omega_n,
-        mgh=mgh,
-        inertia=inertia,
-        method1=method1,
-        method2=method2,
-    )[0]
-
-
-def identify_grid(
-    lean_parts: Sequence[Sequence[np.ndarray]],
-    torque_parts: Sequence[Sequence[np.ndarray]],
-    cells: Sequence[tuple[Sequence[float], Sequence[float]]],
-    *,
-    fs: float,
-    tau: float,
-    inv_omega_n: float,
-    mgh: float,
-    inertia: float,
-    method1: Mapping[str, Any],
-    method2: Mapping[str, Any],
-) -> list[list[dict[str, Any]]]:
-    """Identify both models by both estimators in every cell of a sensor-noise grid.
-
-    Cell c's lean and torque are weighted sums of the parts (e.g. the noise-free signal
-    and a unit noise): the fits come from one pass over the parts
-    (:mod:`quietstance.identification.grid_fits`).
-
-    Parameters
-    ----------
-    lean_parts, torque_parts : sequence of sequence of ndarray
-        Per trial: the lean parts (rad) and torque parts (N m).
-    cells : sequence of (sequence of float, sequence of float)
-        Per cell: the lean weights and the torque weights.
-    fs, tau, inv_omega_n, mgh, inertia, method1, method2
-        As :func:`identify_trials`.
-
-    Returns
-    -------
-    list of list of dict
-        Per cell, :func:`identify_trials`'s rows.
-
-    Examples
-    --------
-    >>> rng = np.random.default_rng(0)
-    >>> theta = np.cumsum(rng.normal(0, 1e-4, 6000)); theta -= theta.mean()
-    >>> noise = rng.standard_normal(6000)
-    >>> cells = [([1.0, 0.0], [1.0]), ([1.0, 1e-4], [1.0])]
-    >>> rows = identify_grid([[theta, noise]], [[600 * theta]], cells, fs=100.0, tau=0.08,
-    ...                      inv_omega_n=0.1, mgh=500.0, inertia=60.0,
-    ...                      method1={"m": 5, "first_lag": 2},
-    ...                      method2={"discard_s": 1.0, "torque_lags": [1, 2, 3]})
-    >>> [len(r) for r in rows]  # (2 + 7 quantities) x 2 estimators per cell
-    [18, 18]
-    """
-    m1 = fit_delay_free_grid(
-        lean_parts,
-        [a for a, _ in cells],
-        fs,
-        mgh,
-        inertia,
-        method="both",
-        m=int(method1["m"]),
-        first_lag=int(method1["first_lag"]),
-        discard_s=float(method2["discard_s"]),
-    )
-    m2 = fit_delayed_pid_grid(
-        lean_parts,
-        torque_parts,
-        cells,
-        fs,
-        tau,
-        inv_omega_n,
-        method="both",
-        discard_s=float(method2["discard_s"]),
-        torque_lags=[int(x) for x in method2["torque_lags"]],
-    )
-    return [_rows(a, b) for a, b in zip(m1, m2, strict=True)]
-
-
-def _rows(model1: Mapping[str, tuple[float, float]], fits: Mapping[str, Any]) -> list[dict]:
-    """One cell's rows: model 1's and model 2's estimates by both estimators."""
-    rows: list[dict[str, Any]] = []
-    for estimator, how in (("OLS", "ols"), ("CR", "cr")):
-        k_eff, b_eff = model1[how]
-        rows += [
-            {"method": 1, "estimator": estimator, "quantity": "k_eff", "estimate": k_eff},
-            {"method": 1, "estimator": estimator, "quantity": "b_eff", "estimate": b_eff},
-        ]
-    for estimator, how in (("OLS", "ols"), ("CR", "iv")):
-        fit = fits[how]
-        se = np.sqrt(np.clip(np.diag(fit.cov), 0.0, None))
-        rows += [
-            {
-                "method": 2,
-                "estimator": estimator,
-                "quantity": g,
-                "estimate": fit.gains[g],
-                "se": float(se[i]),
-            }
-            for i, g in enumerate(GAINS)
-        ]
-        rows += [
-            {
-                "method": 2,
-                "estimator": estimator,
-                "quantity": "k_plus_kp",
-                "estimate": fit.gains["k"] + fit.gains["kp"],
-                "se": fit.sum_se("k", "kp"),
-            },
-            {
-                "method": 2,
-                "estimator": estimator,
-                "quantity": "b_plus_kd",
-                "estimate": fit.gains["b"] + fit.gains["kd"],
-                "se": fit.sum_se("b", "kd"),
-            },
-        ]
-    return rows
-
-
 def identify_subject(
     subject: Mapping[str, Any],
     *,
@@ -395,7 +202,7 @@ def identify_subject(
     inv_omega_n_grid : sequence of float
         Candidate 1/wn values (s).
     method1, method2 : mapping
-        As :func:`identify_trials`.
+        As :func:`.fits.identify_trials`.
 
     Returns
     -------
@@ -424,7 +231,6 @@ def identify_subject(
     body = anthropometry(float(subject["mass"]), float(subject["height"]))
     mgh, inertia = body.m * G * body.h, body.inertia
     truth = true_values(subject, float(loop["b"]))
-    longest = max(durations)
     cells = [(lz, cz) for lz in laser_sds for cz in cop_sds]
     out = []
     for design in designs:
@@ -432,7 +238,7 @@ def identify_subject(
             subject,
             design,
             n_trials=n_trials,
-            duration=longest,
+            duration=max(durations),
             transient=transient,
             fs=fs,
             loop=loop,
@@ -445,15 +251,7 @@ def identify_subject(
         z_cop = [rng.standard_normal(len(t)) for t in base]
         for duration in durations:
             n = int(round(duration * fs))
-            # the parts: noise-free signal and unit sensor noise, in lean and torque units
-            lean = [
-                np.stack([t["laser_d"].to_numpy()[:n], zl[:n]]) / subject["laser_height"]
-                for t, zl in zip(base, z_laser, strict=True)
-            ]
-            torque = [
-                np.stack([t["cop_ap"].to_numpy()[:n], zc[:n]]) * (body.m * G)
-                for t, zc in zip(base, z_cop, strict=True)
-            ]
+            lean, torque = _parts(base, z_laser, z_cop, n, subject["laser_height"], body.m * G)
             sd_l, sd_c = default_sensors["laser_d"], default_sensors["cop_ap"]
             chosen, _ = scan_inv_omega_n(
                 [x[0] + sd_l * x[1] for x in lean],
@@ -475,26 +273,63 @@ def identify_subject(
                 method1=method1,
                 method2=method2,
             )
-            for (laser_sd, cop_sd), rows in zip(cells, per_cell, strict=True):
-                for r in rows:
-                    true = truth[r["quantity"]]
-                    out.append(
-                        {
-                            "id": subject["id"],
-                            "group": subject["group"],
-                            "design": design,
-                            "duration_s": float(duration),
-                            "laser_sd_m": float(laser_sd),
-                            "cop_sd_m": float(cop_sd),
-                            **r,
-                            "true": true,
-                            # a gain drawn at 0 has no relative error
-                            "error_pct": 100.0 * (r["estimate"] / true - 1.0) if true else np.nan,
-                            "inv_omega_n_chosen": chosen,
-                            "inv_omega_n_true": float(subject["inv_omega_n"]),
-                        }
-                    )
+            label = {"design": design, "duration_s": float(duration)}
+            out += _scored(subject, label, cells, per_cell, truth, chosen)
     table = pd.DataFrame(out)
     if "se" not in table:
         table["se"] = np.nan
     return table
+
+
+def _parts(
+    base: Sequence[pd.DataFrame],
+    z_laser: Sequence[np.ndarray],
+    z_cop: Sequence[np.ndarray],
+    n: int,
+    laser_height: float,
+    weight: float,
+) -> tuple[list[np.ndarray], list[np.ndarray]]:
+    """Return each trial's first ``n`` samples as (noise-free, unit sensor noise) parts.
+
+    In lean (rad: the laser over its height) and torque (N m: m g COP) units.
+    """
+    lean = [
+        np.stack([t["laser_d"].to_numpy()[:n], zl[:n]]) / laser_height
+        for t, zl in zip(base, z_laser, strict=True)
+    ]
+    torque = [
+        np.stack([t["cop_ap"].to_numpy()[:n], zc[:n]]) * weight
+        for t, zc in zip(base, z_cop, strict=True)
+    ]
+    return lean, torque
+
+
+def _scored(
+    subject: Mapping[str, Any],
+    label: Mapping[str, Any],
+    cells: Sequence[tuple[float, float]],
+    per_cell: Sequence[list[dict]],
+    truth: Mapping[str, float],
+    chosen: float,
+) -> list[dict[str, Any]]:
+    """Return the rows of one design and duration, every estimate beside its truth."""
+    out = []
+    for (laser_sd, cop_sd), rows in zip(cells, per_cell, strict=True):
+        for r in rows:
+            true = truth[r["quantity"]]
+            out.append(
+                {
+                    "id": subject["id"],
+                    "group": subject["group"],
+                    **label,
+                    "laser_sd_m": float(laser_sd),
+                    "cop_sd_m": float(cop_sd),
+                    **r,
+                    "true": true,
+                    # a gain drawn at 0 has no relative error
+                    "error_pct": 100.0 * (r["estimate"] / true - 1.0) if true else np.nan,
+                    "inv_omega_n_chosen": chosen,
+                    "inv_omega_n_true": float(subject["inv_omega_n"]),
+                }
+            )
+    return out

@@ -140,56 +140,11 @@ def draw_cohort(
     for group, cfg in groups.items():
         for j in range(int(cfg["n"])):
             rng = make_rng(seed, "cohort", group, j)
-            sex = "F" if j < int(cfg["n_female"]) else "M"
-            where = str(group)
-            age = _bounded_normal(rng, *cfg["age"], bounds["age"], f"{where}.age")
-            height = (
-                _bounded_normal(rng, *cfg["height_cm"], bounds["height_cm"], f"{where}.height_cm")
-                / 100
+            person = _draw_person(rng, cfg, body_cfg, bounds, str(group))
+            loop = {"b": b, "tau": tau, "g": g, "derivative_n": derivative_n}
+            gains, inv_wn, draws = _draw_gains(
+                rng, cfg["gains"], person, loop, screening, omega, max_draws, j, group
             )
-            mass = _bounded_normal(
-                rng, *cfg["weight_kg"], bounds["weight_kg"], f"{where}: weight_kg"
-            )
-            # the true body: the analysis's regressions, each off by an individual factor
-            est, dev = anthropometry(mass, height), body_cfg["deviation_sd"]
-            m_true = est.m * (1 + dev["m"] * rng.standard_normal())
-            h_true = est.h * (1 + dev["h"] * rng.standard_normal())
-            shape = 1 + dev["k"] * rng.standard_normal()  # I / (m h^2) off the regression's
-            inertia_true = est.inertia * (m_true / est.m) * (h_true / est.h) ** 2 * shape
-            for attempt in range(max_draws):  # noqa: B007 - the count is recorded
-                gains = {
-                    name: max(0.0, rng.normal(*cfg["gains"][name]))
-                    for name in ("kp", "ki", "kd", "k")
-                }
-                inv_wn = float(np.clip(rng.normal(*cfg["gains"]["inv_omega_n"]), 0.05, 0.3))
-                if "b" in cfg["gains"]:  # a group's own passive damping (drawn last, so
-                    # that groups without one draw exactly as before)
-                    gains["b"] = max(0.0, rng.normal(*cfg["gains"]["b"]))
-                verdict = screen(
-                    LoopGains(
-                        kp=[gains["kp"]],
-                        ki=[gains["ki"]],
-                        kd=[gains["kd"]],
-                        k=[gains["k"]],
-                        b=float(gains.get("b", b)),
-                        tau=float(tau),
-                        inv_omega_n=[inv_wn],
-                        mgh=[m_true * g * h_true],
-                        inertia=[inertia_true],
-                        derivative_n=float(derivative_n),
-                    ),
-                    phase_margin_deg=screening["phase_margin_deg"],
-                    gain_margin_db=screening["gain_margin_db"],
-                    omega=omega,
-                )
-                if bool(verdict[f"accepted_{screening['gain_margin_reading']}"].iloc[0]):
-                    break
-            else:
-                raise ValueError(
-                    f"no accepted gains for subject {j} of group {group!r} in {max_draws} "
-                    f"draws: the gains of 'masani2014.experiment.groups.{group}.gains' are "
-                    "mostly unstable or below the screen's margins"
-                )
             sd = {
                 s: float(
                     cfg["noise_sd"][s][0] * np.exp(cfg["noise_sd"][s][1] * rng.standard_normal())
@@ -200,21 +155,90 @@ def draw_cohort(
                 {
                     "id": f"{group[0].upper()}{j + 1:02d}",
                     "group": group,
-                    "sex": sex,
-                    "age": age,
-                    "mass": mass,
-                    "height": height,
-                    "laser_height": float(body_cfg["laser_height_fraction"]) * height,
-                    "true_m": m_true,
-                    "true_h": h_true,
-                    "true_inertia": inertia_true,
+                    "sex": "F" if j < int(cfg["n_female"]) else "M",
+                    **person,
                     **gains,
                     "inv_omega_n": inv_wn,
-                    "draws": attempt + 1,
+                    "draws": draws,
                     **{f"sd_{s}": v for s, v in sd.items()},
                 }
             )
     return pd.DataFrame(rows)
+
+
+def _draw_person(
+    rng: np.random.Generator,
+    cfg: Mapping[str, Any],
+    body_cfg: Mapping[str, Any],
+    bounds: Mapping[str, tuple[float, float]],
+    where: str,
+) -> dict[str, float]:
+    """Draw a subject's age, height and weight, and its true body (module doc)."""
+    age = _bounded_normal(rng, *cfg["age"], bounds["age"], f"{where}.age")
+    height = (
+        _bounded_normal(rng, *cfg["height_cm"], bounds["height_cm"], f"{where}.height_cm") / 100
+    )
+    mass = _bounded_normal(rng, *cfg["weight_kg"], bounds["weight_kg"], f"{where}: weight_kg")
+    # the true body: the analysis's regressions, each off by an individual factor
+    est, dev = anthropometry(mass, height), body_cfg["deviation_sd"]
+    m_true = est.m * (1 + dev["m"] * rng.standard_normal())
+    h_true = est.h * (1 + dev["h"] * rng.standard_normal())
+    shape = 1 + dev["k"] * rng.standard_normal()  # I / (m h^2) off the regression's
+    inertia_true = est.inertia * (m_true / est.m) * (h_true / est.h) ** 2 * shape
+    return {
+        "age": age,
+        "mass": mass,
+        "height": height,
+        "laser_height": float(body_cfg["laser_height_fraction"]) * height,
+        "true_m": m_true,
+        "true_h": h_true,
+        "true_inertia": inertia_true,
+    }
+
+
+def _draw_gains(
+    rng: np.random.Generator,
+    cfg: Mapping[str, Any],
+    person: Mapping[str, float],
+    loop: Mapping[str, float],
+    screening: Mapping[str, Any],
+    omega: np.ndarray,
+    max_draws: int,
+    j: int,
+    group: str,
+) -> tuple[dict[str, float], float, int]:
+    """Draw gains and 1/wn until the screen accepts them; return them and the draws."""
+    m_true, h_true = person["true_m"], person["true_h"]
+    for attempt in range(max_draws):
+        gains = {name: max(0.0, rng.normal(*cfg[name])) for name in ("kp", "ki", "kd", "k")}
+        inv_wn = float(np.clip(rng.normal(*cfg["inv_omega_n"]), 0.05, 0.3))
+        if "b" in cfg:  # a group's own passive damping (drawn last, so that groups
+            # without one draw exactly as before)
+            gains["b"] = max(0.0, rng.normal(*cfg["b"]))
+        verdict = screen(
+            LoopGains(
+                kp=[gains["kp"]],
+                ki=[gains["ki"]],
+                kd=[gains["kd"]],
+                k=[gains["k"]],
+                b=float(gains.get("b", loop["b"])),
+                tau=float(loop["tau"]),
+                inv_omega_n=[inv_wn],
+                mgh=[m_true * loop["g"] * h_true],
+                inertia=[person["true_inertia"]],
+                derivative_n=float(loop["derivative_n"]),
+            ),
+            phase_margin_deg=screening["phase_margin_deg"],
+            gain_margin_db=screening["gain_margin_db"],
+            omega=omega,
+        )
+        if bool(verdict[f"accepted_{screening['gain_margin_reading']}"].iloc[0]):
+            return gains, inv_wn, attempt + 1
+    raise ValueError(
+        f"no accepted gains for subject {j} of group {group!r} in {max_draws} "
+        f"draws: the gains of 'masani2014.experiment.groups.{group}.gains' are "
+        "mostly unstable or below the screen's margins"
+    )
 
 
 def passive_damping(subject: Mapping[str, Any], b: float) -> float:
@@ -308,16 +332,50 @@ def record_subject(
     >>> trials[0].shape
     (2000, 4)
     """
-    dt = 1.0 / fs
     n = int(n_trials)
-    one = lambda v: np.full(n, float(v))  # noqa: E731
     b = passive_damping(subject, b)
     missing = sorted({"cop_ap", "f_ap", "laser_d"} - set(sensor_sd))
     if missing:
         raise ValueError(f"sensor_sd needs an SD for each channel; {missing} missing")
     for channel in ("cop_ap", "f_ap", "laser_d"):
         real(f"sensor_sd['{channel}']", sensor_sd[channel], minimum=0)
-    systems = BatchSystems(
+    systems = _trial_systems(subject, n, b=b, tau=tau, g=g, derivative_n=derivative_n)
+    subject_id = str(subject["id"])
+    result = simulate_batch(
+        systems,
+        np.tile(np.asarray(noise_taus, float), (n, 1)),
+        keys=[(subject_id, trial) for trial in range(n)],
+        seed=seed,
+        stream=STREAM,
+        dt=1.0 / fs,
+        duration=duration,
+        transient=transient,
+        differentiator=None,  # the raw signals differentiate nothing: COP and COM only
+        rates=False,
+        example_systems=list(range(n)),
+        example_window=duration,
+        example_stride=1,
+        # a source of zero amplitude (the identification's white design) is not simulated
+        sources=[float(subject[f"sd_{s}"]) != 0.0 for s in SOURCES],
+    )
+    sd = np.array([subject[f"sd_{s}"] for s in SOURCES])
+    q_com, q_cop = list(QUANTITIES).index("com"), list(QUANTITIES).index("cop")
+    trials = []
+    for trial in range(n):
+        series = result.examples[trial]  # (Q, 3, samples)
+        theta = sd @ series[q_com] / subject["true_h"]
+        torque = sd @ series[q_cop] * subject["true_m"] * g
+        rng = make_rng(seed, "sensors", subject_id, trial)
+        trials.append(_measure(subject, theta, torque, g, fs, sensor_sd, rng, truth))
+    return trials
+
+
+def _trial_systems(
+    subject: Mapping[str, Any], n: int, *, b: float, tau: float, g: float, derivative_n: float
+) -> BatchSystems:
+    """Return ``n`` copies of the subject's true loop, one system per trial."""
+    one = lambda v: np.full(n, float(v))  # noqa: E731
+    return BatchSystems(
         h=one(subject["true_h"]),
         m=one(subject["true_m"]),
         inertia=one(subject["true_inertia"]),
@@ -331,50 +389,36 @@ def record_subject(
         derivative_n=one(derivative_n),
         g=float(g),
     )
-    subject_id = str(subject["id"])
-    result = simulate_batch(
-        systems,
-        np.tile(np.asarray(noise_taus, float), (n, 1)),
-        keys=[(subject_id, trial) for trial in range(n)],
-        seed=seed,
-        stream=STREAM,
-        dt=dt,
-        duration=duration,
-        transient=transient,
-        differentiator=None,  # the raw signals differentiate nothing: COP and COM only
-        rates=False,
-        example_systems=list(range(n)),
-        example_window=duration,
-        example_stride=1,
-        # a source of zero amplitude (the identification's white design) is not simulated
-        sources=[float(subject[f"sd_{s}"]) != 0.0 for s in SOURCES],
-    )
-    sd = np.array([subject[f"sd_{s}"] for s in SOURCES])
-    q_com, q_cop = list(QUANTITIES).index("com"), list(QUANTITIES).index("cop")
+
+
+def _measure(
+    subject: Mapping[str, Any],
+    theta: np.ndarray,
+    torque: np.ndarray,
+    g: float,
+    fs: float,
+    sensor_sd: Mapping[str, float],
+    rng: np.random.Generator,
+    truth: bool,
+) -> pd.DataFrame:
+    """Return one trial as the lab records it: each channel plus its white sensor noise."""
     m, h, inertia = subject["true_m"], subject["true_h"], subject["true_inertia"]
-    trials = []
-    for trial in range(n):
-        series = result.examples[trial]  # (Q, 3, samples)
-        theta = sd @ series[q_com] / h
-        torque = sd @ series[q_cop] * m * g
-        accel = (m * g * h * theta - torque) / inertia
-        rng = make_rng(seed, "sensors", subject_id, trial)
-        samples = theta.size
-        clean = {
-            "cop_ap": torque / (m * g),
-            "f_ap": m * h * accel,
-            "laser_d": subject["laser_height"] * theta,
-        }
-        # the channels draw their noise in this order from one stream, up to the last
-        # noisy one (a noise-free recording draws nothing); a noise-free channel adds none
-        draws = max((i + 1 for i, c in enumerate(clean) if sensor_sd[c] != 0.0), default=0)
-        columns = {"time": np.arange(samples) / fs}
-        for i, (channel, signal) in enumerate(clean.items()):
-            z = rng.standard_normal(samples) if i < draws else None
-            noise_sd = sensor_sd[channel]
-            columns[channel] = signal if noise_sd == 0.0 else signal + noise_sd * z
-        table = pd.DataFrame(columns)
-        if truth:
-            table["com_true"] = h * theta
-        trials.append(table)
-    return trials
+    accel = (m * g * h * theta - torque) / inertia
+    samples = theta.size
+    clean = {
+        "cop_ap": torque / (m * g),
+        "f_ap": m * h * accel,
+        "laser_d": subject["laser_height"] * theta,
+    }
+    # the channels draw their noise in this order from one stream, up to the last
+    # noisy one (a noise-free recording draws nothing); a noise-free channel adds none
+    draws = max((i + 1 for i, c in enumerate(clean) if sensor_sd[c] != 0.0), default=0)
+    columns = {"time": np.arange(samples) / fs}
+    for i, (channel, signal) in enumerate(clean.items()):
+        z = rng.standard_normal(samples) if i < draws else None
+        noise_sd = sensor_sd[channel]
+        columns[channel] = signal if noise_sd == 0.0 else signal + noise_sd * z
+    table = pd.DataFrame(columns)
+    if truth:
+        table["com_true"] = h * theta
+    return table
