@@ -28,7 +28,7 @@ from quietstance.identification.information import controller_information
 from quietstance.models.double_pendulum import semi_implicit_from_continuous
 from quietstance.models.neuromuscular import nms_discrete
 from quietstance.posturography import Differentiator
-from quietstance.simulation.batch import BatchSystems, simulate_batch
+from quietstance.simulation import BatchSystems, simulate_batch
 from quietstance.simulation.kernel import QUANTITIES
 from quietstance.studies.identification.synthetic import simulate_subject
 from quietstance.studies.identification.tables import group_comparison, per_mgh

@@ -73,7 +73,7 @@ Simulation (:mod:`quietstance.simulation`)
    simulation.noise.SOURCES               -- the three noise sources
    simulation.noise.ou_innovations        -- draws of the unit OU noises
    simulation.noise.ou_from_innovations   -- the OU noises (NumPy reference)
-   simulation.batch.BatchSystems          -- a batch of systems
+   simulation.systems.BatchSystems        -- a batch of systems
    simulation.batch.SimulationResult      -- per-source covariances and examples
    simulation.batch.simulate_batch        -- simulate a batch, three sources each
    simulation.plan.PLAN_COLUMNS           -- the columns of a plan

@@ -1,9 +1,10 @@
 """Simulation of the delayed-PID pendulum loop: compiled kernel, batch API and plans.
 
-Tools layer: knows no study. Five modules, one per level:
+Tools layer: knows no study. Six modules, one per level:
 
 - :mod:`.noise` -- the three unit noise sources: their draws and OU recursion;
 - :mod:`.kernel` -- the exact discretisation and the compiled (Numba) time loop;
+- :mod:`.systems` -- :class:`BatchSystems`, the batch of loops to simulate;
 - :mod:`.batch` -- :func:`simulate_batch`: a batch of systems, each with its three unit
   noise sources, reduced to per-source covariances of every quantity;
 - :mod:`.plan` -- a table of simulations (:func:`simulation_plan`), run by
@@ -12,7 +13,7 @@ Tools layer: knows no study. Five modules, one per level:
   (:func:`mix_rms`, :func:`mix_rms_batch`).
 """
 
-from .batch import BatchSystems, SimulationResult, simulate_batch
+from .batch import SimulationResult, simulate_batch
 from .kernel import QUANTITIES
 from .mix import covariance_array, mix_rms, mix_rms_batch
 from .noise import SOURCES, ou_from_innovations, ou_innovations
@@ -26,6 +27,7 @@ from .plan import (
     simulation_key,
     simulation_plan,
 )
+from .systems import BatchSystems
 
 __all__ = [
     "KEY_COLUMNS",

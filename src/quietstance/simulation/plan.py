@@ -25,9 +25,10 @@ import pandas as pd
 from .._checks import array, real
 from ..posturography import Differentiator
 from ..rng import value_key
-from .batch import BatchSystems, simulate_batch
+from .batch import simulate_batch
 from .kernel import QUANTITIES
 from .noise import SOURCES
+from .systems import BatchSystems
 
 __all__ = [
     "KEY_COLUMNS",
