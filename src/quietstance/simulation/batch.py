@@ -51,7 +51,7 @@ from .kernel import (
 from .noise import ou_innovations
 from .systems import BatchSystems
 
-__all__ = ["BatchSystems", "SimulationResult", "simulate_batch"]
+__all__ = ["SimulationResult", "simulate_batch"]
 
 log = logging.getLogger(__name__)
 
