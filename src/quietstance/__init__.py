@@ -27,6 +27,9 @@ Models (:mod:`quietstance.models`)
    models.pendulum_loop.closed_loop_noise_responses      -- theta and T per unit of each noise
    models.pendulum_loop.neural_pid                       -- PID(s) = Kp + Ki/s + Kd D(s)
    models.pendulum_loop.nms                              -- neuromuscular filter wn^2 / (s + wn)^2
+   models.neuromuscular.nms_response                     -- NMS(s) for any 1/wn
+   models.neuromuscular.nms_state_space                  -- its realisation (y, y')
+   models.neuromuscular.nms_discrete                     -- its ZOH lfilter coefficients
    models.pendulum_loop.derivative                       -- D(s) = s or N s / (s + N)
    models.pendulum_loop.derivative_coefficient           -- N of a derivative form
    models.double_pendulum.DoublePendulum                 -- the two-link body, M(q), C, G
@@ -61,10 +64,16 @@ Simulation (:mod:`quietstance.simulation`)
 .. autosummary::
 
    simulation.kernel.QUANTITIES           -- simulated quantities and SI units
-   simulation.kernel.SOURCES              -- the three noise sources
-   simulation.kernel.ou_innovations       -- draws of the unit OU noises
-   simulation.kernel.ou_from_innovations  -- the OU noises (NumPy reference)
-   simulation.batch.BatchSystems          -- a batch of systems
+   simulation.kernel.SystemCoefficients   -- one system's discrete coefficients
+   simulation.kernel.NoiseInputs          -- one system's unit noises
+   simulation.kernel.RunSettings          -- what a batch's runs share
+   simulation.kernel.Accumulators         -- the sums the kernel accumulates
+   simulation.kernel.discretised_loop     -- the loop's exact ZOH matrices
+   simulation.kernel.run_system           -- the compiled loop of one system
+   simulation.noise.SOURCES               -- the three noise sources
+   simulation.noise.ou_innovations        -- draws of the unit OU noises
+   simulation.noise.ou_from_innovations   -- the OU noises (NumPy reference)
+   simulation.systems.BatchSystems        -- a batch of systems
    simulation.batch.SimulationResult      -- per-source covariances and examples
    simulation.batch.simulate_batch        -- simulate a batch, three sources each
    simulation.plan.PLAN_COLUMNS           -- the columns of a plan
@@ -135,6 +144,14 @@ Identification (:mod:`quietstance.identification`)
    identification.controller.pid_nms_regressors      -- the delayed PID regressors
    identification.controller.fit_delayed_pid         -- model 2 by OLS or instruments
    identification.controller.ControllerFit           -- model 2 estimate
+   identification.regressors.delay_steps             -- tau fs as whole samples
+   identification.regressors.delayed_pid_columns     -- model 2's regressor columns
+   identification.gram.ControllerFit                 -- model 2 estimate (defined here)
+   identification.gram.FitSetup                      -- methods, first sample, lags
+   identification.gram.fit_setup                     -- check a fit's method and lags
+   identification.gram.gram_of_parts                 -- the Gram matrix over trials
+   identification.gram.fit_from_gram                 -- OLS and IV from it, any weights
+   identification.gram.solve_normal                  -- normal equations and residual
    identification.information.controller_information -- Cramer-Rao information per second
    identification.grid_fits.fit_delayed_pid_grid     -- model 2 over a sensor-noise grid
    identification.grid_fits.fit_delay_free_grid      -- model 1 over a sensor-noise grid
@@ -269,8 +286,8 @@ Identification from sway (:mod:`quietstance.studies.identification`)
 
    studies.identification.synthetic.simulate_subject      -- a subject's sway, no sensor noise
    studies.identification.synthetic.changed_subjects      -- the variant's new controllers
-   studies.identification.synthetic.identify_trials       -- both models, both estimators
-   studies.identification.synthetic.identify_grid         -- the same over a sensor-noise grid
+   studies.identification.fits.identify_trials            -- both models, both estimators
+   studies.identification.fits.identify_grid              -- the same over a sensor-noise grid
    studies.identification.synthetic.identify_subject      -- over designs, lengths, sensor noise
    studies.identification.truth.true_values               -- what each quantity should be
    studies.identification.truth.identifiability           -- Cramer-Rao SE of each gain
