@@ -28,6 +28,7 @@ def small_run(tmp_path_factory) -> Path:
     return workdir
 
 
+@pytest.hookimpl(tryfirst=True)
 def pytest_collection_modifyitems(config, items):
     """Keep every test that runs the workflow on one xdist worker (``--dist loadgroup``):
     they share the session's small run, built once, while the other worker takes the
