@@ -92,6 +92,8 @@ Posturography (:mod:`quietstance.posturography`)
    posturography.com.com_by_double_integration       -- COM: zero-point double integration
    posturography.com.com_by_lowpass                  -- COM: the gravity-line filter
    posturography.com.zero_force_points               -- where f_AP = 0
+   posturography.com.natural_frequency               -- w0 = sqrt(m g h / I)
+   posturography.com.com_from_force_plate            -- COM from the plate and m, h, I
 
 Recordings (:mod:`quietstance.recordings`)
 ------------------------------------------
@@ -115,6 +117,8 @@ Recordings (:mod:`quietstance.recordings`)
    recordings.hbedb.hbedb_subjects      -- its subjects, in our format
    recordings.hbedb.convert_hbedb       -- write it in our format
    recordings.hbedb.HBEDBFolder         -- metadata and selected trials
+   recordings.hbedb.hbedb_recordings    -- its subjects and trial files
+   recordings.hbedb.is_hbedb_folder     -- an HBEDB download, or ours
 
 Identification (:mod:`quietstance.identification`)
 --------------------------------------------------
@@ -139,6 +143,7 @@ Identification (:mod:`quietstance.identification`)
    identification.grid_fits.fit_delayed_pid_grid     -- model 2 over a sensor-noise grid
    identification.grid_fits.fit_delay_free_grid      -- model 1 over a sensor-noise grid
    identification.grid_fits.scan_inv_omega_n         -- 1/wn by fit, one pass
+   identification.choose_inv_omega_n                 -- the same, exported by its purpose
    identification.scalar.scalar_autocorrelation      -- scalar R(k)
    identification.scalar.scalar_cr_estimate          -- scalar CR(m)
    identification.scalar.scalar_ols_estimate         -- scalar OLS

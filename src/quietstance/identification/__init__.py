@@ -15,8 +15,21 @@ Tools layer: knows no study.
   tell its gains apart;
 - :mod:`.grid_fits` -- both models' fits over a grid of sensor noise by
   superposition, and model 2's over candidate 1/wn, each from one pass over the data.
+
+The fits a researcher points at their own lean and torque are exported here:
+:func:`fit_delay_free` (model 1, Lee et al.'s delay-free closed loop),
+:func:`fit_delayed_pid` (model 2, Masani et al.'s delayed PID; its result
+:class:`ControllerFit`) and :func:`choose_inv_omega_n` (model 2's 1/wn chosen by fit
+over a grid, :func:`.grid_fits.scan_inv_omega_n`). The two modules that compile
+Numba kernels (:mod:`.controller`, :mod:`.grid_fits`) are imported on first use of
+their names, so that ``import quietstance.identification`` stays as light as the
+linear estimators it serves.
 """
 
+import importlib
+from typing import Any
+
+from .delay_free import delay_free_gains, fit_delay_free
 from .linear import (
     autocorrelation,
     cr_estimate,
@@ -33,7 +46,37 @@ from .scalar import (
 )
 from .yule_walker import yule_walker_order, yule_walker_var
 
+_LAZY = {
+    "ControllerFit": ("controller", "ControllerFit"),
+    "fit_delayed_pid": ("controller", "fit_delayed_pid"),
+    "scan_inv_omega_n": ("grid_fits", "scan_inv_omega_n"),
+    "choose_inv_omega_n": ("grid_fits", "scan_inv_omega_n"),
+}
+"""Exported names of the Numba modules: (module, name there)."""
+
+
+def __getattr__(name: str) -> Any:
+    """Import a Numba module's exported name on first use (PEP 562)."""
+    if name not in _LAZY:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    module, attr = _LAZY[name]
+    value = getattr(importlib.import_module(f".{module}", __name__), attr)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    """List the module's names, the lazily imported ones included."""
+    return sorted({*globals(), *_LAZY})
+
+
 __all__ = [
+    "ControllerFit",
+    "choose_inv_omega_n",
+    "delay_free_gains",
+    "fit_delay_free",
+    "fit_delayed_pid",
+    "scan_inv_omega_n",
     "autocorrelation",
     "cr_estimate",
     "cr_estimate_from_data",

@@ -6,24 +6,34 @@ Tools layer: knows no study.
   zero-phase forms) and the RMS;
 - :mod:`.cop` -- the classic COP measures: mean speed and the 95 % ellipse area;
 - :mod:`.com` -- the COM from a force plate alone: double integration of the force,
-  or the gravity-line low-pass of the COP.
+  or the gravity-line low-pass of the COP, and both from the body's m, h and I.
 
 SciPy is imported inside the functions that use it, not at module level: the workflow's
 config checks import this package at every Snakemake start (each job, each dry run), and
 SciPy's import would add 0.6 s to each.
 """
 
-from .com import com_by_double_integration, com_by_lowpass, zero_force_points
+from .com import (
+    COM_ESTIMATORS,
+    com_by_double_integration,
+    com_by_lowpass,
+    com_from_force_plate,
+    natural_frequency,
+    zero_force_points,
+)
 from .cop import ellipse_area, mean_speed
 from .differentiator import Differentiator, DifferentiatorState, rms
 
 __all__ = [
+    "COM_ESTIMATORS",
     "Differentiator",
     "DifferentiatorState",
     "com_by_double_integration",
     "com_by_lowpass",
+    "com_from_force_plate",
     "ellipse_area",
     "mean_speed",
+    "natural_frequency",
     "rms",
     "zero_force_points",
 ]

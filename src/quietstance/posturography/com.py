@@ -17,6 +17,10 @@ a different half of that relation:
   X_COM = X_COP w0^2 / (w0^2 + w^2) with w0 = sqrt(m g h / I), a zero-phase low-pass of
   the COP that needs m g h / I only. Lafond, Duarte & Prince (2004) compared the two
   against kinematic COM and found both accurate in quiet standing.
+
+:func:`natural_frequency` gives w0 from the body's m, h and I (for instance those of
+:func:`quietstance.models.body.anthropometry`), and :func:`com_from_force_plate` runs
+either estimator from those body parameters.
 """
 
 from __future__ import annotations
@@ -25,8 +29,19 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._checks import array, real
+from ..models.body import STANDARD_GRAVITY
 
-__all__ = ["com_by_double_integration", "com_by_lowpass", "zero_force_points"]
+__all__ = [
+    "COM_ESTIMATORS",
+    "com_by_double_integration",
+    "com_by_lowpass",
+    "com_from_force_plate",
+    "natural_frequency",
+    "zero_force_points",
+]
+
+COM_ESTIMATORS = ("lowpass", "integration")
+"""The force-plate COM estimators of :func:`com_from_force_plate`."""
 
 
 def _series(cop: ArrayLike, f_ap: ArrayLike | None = None) -> tuple[np.ndarray, np.ndarray | None]:
@@ -236,3 +251,121 @@ def com_by_lowpass(
     response = omega0**2 / (omega0**2 + omega**2)
     out = np.fft.irfft(np.fft.rfft(padded) * response, n=padded.size)
     return out[n_pad : n_pad + cop.size]
+
+
+def natural_frequency(
+    mass: float, com_height: float, inertia: float, g: float = STANDARD_GRAVITY
+) -> float:
+    """Return the inverted pendulum's natural frequency w0 = sqrt(m g h / I).
+
+    The gravity-line filter's corner (:func:`com_by_lowpass`): for the single inverted
+    pendulum, x_COP = x_COM - x_COM'' / w0^2.
+
+    Parameters
+    ----------
+    mass : float
+        Body mass above the ankles, m (kg), > 0.
+    com_height : float
+        COM height above the ankle joint, h (m), > 0.
+    inertia : float
+        Moment of inertia about the ankle joint, I (kg m^2), > 0.
+    g : float, default 9.81
+        Gravitational acceleration (m/s^2), > 0.
+
+    Returns
+    -------
+    float
+        w0 (rad/s).
+
+    See Also
+    --------
+    quietstance.models.body.anthropometry : m, h and I from body mass and height.
+    com_from_force_plate : the COM estimate from these body parameters.
+
+    Examples
+    --------
+    A point mass at h has I = m h^2, so w0 = sqrt(g / h):
+
+    >>> round(natural_frequency(70.0, 1.0, 70.0), 4)  # sqrt(9.81)
+    3.1321
+    """
+    mass = real("mass", mass, minimum=0, strict=True)
+    com_height = real("com_height", com_height, minimum=0, strict=True)
+    inertia = real("inertia", inertia, minimum=0, strict=True)
+    g = real("g", g, minimum=0, strict=True)
+    return float(np.sqrt(mass * g * com_height / inertia))
+
+
+def com_from_force_plate(
+    cop: ArrayLike,
+    f_ap: ArrayLike | None,
+    fs: float,
+    *,
+    mass: float,
+    com_height: float,
+    inertia: float,
+    estimator: str = "lowpass",
+) -> NDArray[np.float64]:
+    """Estimate the COM (m) from a force plate and the body's m, h and I.
+
+    ``"lowpass"``: :func:`com_by_lowpass` of the COP about its mean (the mean added
+    back), with w0 from :func:`natural_frequency`; ``"integration"``:
+    :func:`com_by_double_integration` of ``f_ap`` / ``mass``.
+
+    Parameters
+    ----------
+    cop : array_like, shape (N,)
+        Anteroposterior COP (m), N >= 10, uniformly sampled at ``fs``.
+    f_ap : array_like, shape (N,), or None
+        Horizontal ground reaction force on the body (N, positive forward); needed by
+        ``"integration"`` only (None is accepted for ``"lowpass"``).
+    fs : float
+        Sampling rate (Hz).
+    mass : float
+        Body mass m (kg).
+    com_height : float
+        COM height above the ankle, h (m).
+    inertia : float
+        Moment of inertia about the ankle, I (kg m^2).
+    estimator : {"lowpass", "integration"}, default "lowpass"
+        The gravity-line filter (Caron et al. 1997) or the zero-point-to-zero-point
+        double integration (Zatsiorsky & King 1998).
+
+    Returns
+    -------
+    ndarray, shape (N,)
+        The estimated COM (m), in the COP's frame.
+
+    Raises
+    ------
+    ValueError
+        An unknown estimator, no force for ``"integration"``, or a bad series or body
+        parameter (named).
+
+    See Also
+    --------
+    natural_frequency, com_by_lowpass, com_by_double_integration
+
+    Examples
+    --------
+    A pendulum's sway seen by the plate: the COP of a sinusoidal COM, offset by 2 cm.
+
+    >>> m, h, inertia, fs = 65.0, 0.9, 55.0, 100.0
+    >>> w0, w = natural_frequency(m, h, inertia), 2 * np.pi * 0.2
+    >>> t = np.arange(6000) / fs
+    >>> com = 0.02 + 0.004 * np.sin(w * t)
+    >>> cop = com + (w / w0) ** 2 * (com - 0.02)  # x_COP = x_COM - x_COM'' / w0^2
+    >>> est = com_from_force_plate(cop, None, fs, mass=m, com_height=h, inertia=inertia)
+    >>> bool(np.abs(est - com)[1000:-1000].max() < 1e-5)
+    True
+    """
+    if estimator not in COM_ESTIMATORS:
+        raise ValueError(f"estimator must be one of {COM_ESTIMATORS}; got {estimator!r}")
+    cop, _ = _series(cop)
+    if estimator == "lowpass":
+        omega0 = natural_frequency(mass, com_height, inertia)
+        return com_by_lowpass(cop - cop.mean(), fs, omega0) + cop.mean()
+    if f_ap is None:
+        raise ValueError("the 'integration' estimator needs f_ap, the horizontal force")
+    mass = real("mass", mass, minimum=0, strict=True)
+    return com_by_double_integration(cop, f_ap, mass, fs)

@@ -38,7 +38,9 @@ __all__ = [
     "SURFACES",
     "VISIONS",
     "convert_hbedb",
+    "hbedb_recordings",
     "hbedb_subjects",
+    "is_hbedb_folder",
     "open_hbedb",
     "read_hbedb_trial",
 ]
@@ -413,3 +415,81 @@ def convert_hbedb(
             }  # fmt: skip
         )
     write_table(pd.DataFrame(rows), folder / "trials.csv")
+
+
+def is_hbedb_folder(folder: str | Path) -> bool:
+    """Say whether a folder is an HBEDB download rather than a recordings folder.
+
+    Parameters
+    ----------
+    folder : str or Path
+        A folder.
+
+    Returns
+    -------
+    bool
+        True if it holds ``BDSinfo.txt`` and no ``subjects.csv``.
+
+    Examples
+    --------
+    >>> import quietstance, pathlib
+    >>> is_hbedb_folder(pathlib.Path(quietstance.__file__).parents[2] / "data/hbedb_sample")
+    True
+    """
+    folder = Path(folder)
+    return (folder / "BDSinfo.txt").is_file() and not (folder / "subjects.csv").exists()
+
+
+def hbedb_recordings(
+    folder: str | Path,
+    *,
+    vision: Sequence[str] = ("Open",),
+    surface: Sequence[str] = ("Firm",),
+    group_column: str = "AgeGroup",
+) -> tuple[pd.DataFrame, dict[str, list[tuple[int, Path]]]]:
+    """Read an HBEDB folder's subjects and list their selected trials.
+
+    The HBEDB counterpart of :func:`.format.load_subjects` and :func:`.format.list_trials`:
+    the subjects in the recording format's columns and each subject's trial files, to be
+    read one at a time by :func:`read_hbedb_trial`.
+
+    Parameters
+    ----------
+    folder : str or Path
+        The folder with ``BDSinfo.txt`` and the trial files (here or in ``data/``).
+    vision, surface, group_column
+        As :func:`open_hbedb` (default: eyes open, firm surface, ``AgeGroup``).
+
+    Returns
+    -------
+    subjects : DataFrame
+        One row per subject with a selected trial (:func:`hbedb_subjects`): ``id``,
+        ``group``, ``sex``, ``age`` (years), ``mass`` (kg), ``height`` (m),
+        ``laser_height`` (empty).
+    trials : dict of str to list of (int, Path)
+        Per subject id, its trials: (the BDS number, the file), in trial order.
+
+    Raises
+    ------
+    RecordingError
+        As :func:`open_hbedb` and :func:`hbedb_subjects`, naming the file.
+
+    See Also
+    --------
+    open_hbedb : the folder, its metadata and the selection.
+
+    Examples
+    --------
+    >>> import quietstance, pathlib
+    >>> sample = pathlib.Path(quietstance.__file__).parents[2] / "data/hbedb_sample"
+    >>> subjects, trials = hbedb_recordings(sample)
+    >>> subjects["id"].tolist(), [k for k, _ in trials["2"]]
+    (['1', '2', '3', '4', '5'], [13, 14, 15])
+    """
+    db = open_hbedb(folder, vision=vision, surface=surface, group_column=group_column)
+    subjects = hbedb_subjects(db.trials, db.folder / "BDSinfo.txt")
+    trials: dict[str, list[tuple[int, Path]]] = {sid: [] for sid in subjects["id"]}
+    for _, meta in db.trials.iterrows():
+        k = int(str(meta["Trial"]).removeprefix("BDS"))
+        trials[str(meta["Subject"])].append((k, Path(meta["path"])))
+    return subjects, {sid: sorted(found) for sid, found in trials.items()}

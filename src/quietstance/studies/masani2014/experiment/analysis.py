@@ -28,13 +28,9 @@ import pandas as pd
 
 from ...._checks import real
 from ....models.body import STANDARD_GRAVITY, Anthropometry, anthropometry
-from ....posturography import (
-    Differentiator,
-    com_by_double_integration,
-    com_by_lowpass,
-    rms,
-)
+from ....posturography import COM_ESTIMATORS, Differentiator, com_from_force_plate, rms
 from ....recordings import Plausibility, RecordingError, list_trials, load_subjects, read_trial
+from ....recordings.hbedb import hbedb_recordings, is_hbedb_folder, read_hbedb_trial
 
 __all__ = [
     "COM_ESTIMATORS",
@@ -92,9 +88,6 @@ FIG3_PAIRS = [
     ("D: Eq. 2, dCOMaccl", "cop_vel_rms_mm_s", "eq2_l_rms_mm_s"),
 ]
 """Fig. 3: left-hand side (x) against the right-hand side (y) of Eqs. (1) and (2)."""
-
-COM_ESTIMATORS = ("lowpass", "integration")
-"""The force-plate COM estimators (:func:`estimate_com`)."""
 
 FORCE_PLATE_MEASURES = [
     "cop_disp_rms_mm",
@@ -207,7 +200,8 @@ def estimate_com(trial: pd.DataFrame, body: Anthropometry, fs: float, estimator:
     estimator : {"lowpass", "integration"}
         :func:`quietstance.posturography.com_by_lowpass` (the gravity-line filter,
         Caron et al. 1997) or :func:`quietstance.posturography.com_by_double_integration`
-        (zero-point-to-zero-point, Zatsiorsky & King 1998).
+        (zero-point-to-zero-point, Zatsiorsky & King 1998), both through
+        :func:`quietstance.posturography.com_from_force_plate`.
 
     Returns
     -------
@@ -224,11 +218,16 @@ def estimate_com(trial: pd.DataFrame, body: Anthropometry, fs: float, estimator:
     """
     if estimator not in COM_ESTIMATORS:
         raise ValueError(f"estimator must be one of {COM_ESTIMATORS}; got {estimator!r}")
-    cop = trial["cop_ap"].to_numpy(float)
-    if estimator == "lowpass":
-        omega0 = float(np.sqrt(body.m * G * body.h / body.inertia))
-        return com_by_lowpass(cop - cop.mean(), fs, omega0) + cop.mean()
-    return com_by_double_integration(cop, trial["f_ap"].to_numpy(float), body.m, fs)
+    f_ap = trial["f_ap"].to_numpy(float) if estimator == "integration" else None
+    return com_from_force_plate(
+        trial["cop_ap"].to_numpy(float),
+        f_ap,
+        fs,
+        mass=body.m,
+        com_height=body.h,
+        inertia=body.inertia,
+        estimator=estimator,
+    )
 
 
 def analyse_force_plate_trial(
@@ -318,18 +317,24 @@ def analyse_recordings(
     min_duration: float,
     plausibility: Plausibility | None = None,
     com_estimator: str | None = None,
+    vision: Sequence[str] = ("Open",),
+    surface: Sequence[str] = ("Firm",),
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Analyse every trial of a recordings folder (:mod:`quietstance.recordings`).
 
     Every file is read and checked before any result is returned, so that bad data stop
-    the analysis with a message naming the file and the column.
+    the analysis with a message naming the file and the column. An HBEDB download
+    (``BDSinfo.txt`` and no ``subjects.csv``,
+    :func:`quietstance.recordings.hbedb.is_hbedb_folder`) is read directly
+    (:func:`quietstance.recordings.hbedb.hbedb_recordings`): its trials of the
+    selected ``vision`` and ``surface``, its groups ``Young`` and ``Old``, no laser.
 
     Parameters
     ----------
     folder : str or Path
-        The recordings folder.
+        The recordings folder, or an HBEDB folder.
     groups : sequence of str
-        The allowed group names.
+        The allowed group names (an HBEDB folder's are ``Young`` and ``Old``).
     fs : float or None
         The recordings' expected sampling rate (Hz); None accepts any uniform rate.
     differentiator : Differentiator
@@ -343,6 +348,9 @@ def analyse_recordings(
     com_estimator : {"lowpass", "integration"}, optional
         For a force-plate-only folder (no laser): the COM estimator
         (:func:`analyse_force_plate_trial`); a folder with a laser ignores it.
+    vision, surface : sequence of str, default ("Open",) and ("Firm",)
+        For an HBEDB folder only: the conditions selected
+        (:func:`quietstance.recordings.hbedb.open_hbedb`).
 
     Returns
     -------
@@ -369,8 +377,18 @@ def analyse_recordings(
     >>> len(per_trial), len(per_subject)
     (2, 1)
     """
-    subjects = load_subjects(folder, groups, plausibility)
-    trials = list_trials(folder, subjects["id"].tolist())
+    hbedb = is_hbedb_folder(folder)
+    if hbedb:
+        subjects, trials = hbedb_recordings(folder, vision=vision, surface=surface)
+        unknown = sorted(set(subjects["group"]) - set(groups))
+        if unknown:
+            raise RecordingError(
+                f"{Path(folder) / 'BDSinfo.txt'}: unknown group(s) {unknown}; expected one "
+                f"of {list(groups)}"
+            )
+    else:
+        subjects = load_subjects(folder, groups, plausibility)
+        trials = list_trials(folder, subjects["id"].tolist())
     lasers = subjects["laser_height"].notna()
     if lasers.any() and not lasers.all():
         raise RecordingError(
@@ -380,16 +398,26 @@ def analyse_recordings(
         )
     with_laser = bool(lasers.all())
     if not with_laser and com_estimator is None:
+        table = "BDSinfo.txt" if hbedb else "subjects.csv"
         raise RecordingError(
-            f"{Path(folder) / 'subjects.csv'}: no laser ('laser_height' is empty): a "
+            f"{Path(folder) / table}: no laser ('laser_height' is empty): a "
             f"force-plate-only folder needs a COM estimator, one of {COM_ESTIMATORS}"
         )
     rows = []
     for _, subject in subjects.iterrows():
         for k, path in trials[subject["id"]]:
-            trial = read_trial(
-                path, fs, min_duration, mass=subject["mass"], plausibility=plausibility, trial=k
-            )
+            if hbedb:
+                trial = read_hbedb_trial(
+                    path, mass=subject["mass"], min_duration=min_duration, plausibility=plausibility
+                )
+                if fs is not None and trial.attrs["fs"] != fs:
+                    raise RecordingError(
+                        f"{path}: sampled at {trial.attrs['fs']} Hz, not the expected {fs} Hz"
+                    )
+            else:
+                trial = read_trial(
+                    path, fs, min_duration, mass=subject["mass"], plausibility=plausibility, trial=k
+                )
             rate = trial.attrs["fs"]
             if with_laser and "laser_d" not in trial.columns:
                 raise RecordingError(f"{path}: no column 'laser_d', though the subject has a laser")
