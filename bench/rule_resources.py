@@ -14,10 +14,13 @@ which Snakemake treats as benign). Such a job's memory is not measured: it count
 for wall time but not for peak RSS, and a rule none of whose jobs was measured shows
 ``n/a`` (and gets the 500 MB floor in ``--profile``).
 
-    python bench/rule_resources.py [--workdir DIR] [--profile]
+    python bench/rule_resources.py [--workdir DIR] [--profile | --write]
 
-The README's table comes from its output after a full ``snakemake -j2`` from empty
-``results/`` and ``benchmarks/``; with ``--profile`` it prints instead the
+The docs' performance page (``docs/performance.md``) shows this table: ``--write``
+stores it in ``docs/data/rule_resources.md`` (committed; run it after a full
+``snakemake -j2`` from empty ``results/`` and ``benchmarks/``), and the docs build
+renders it from that file, or from ``benchmarks/`` itself when a run left files there
+(``docs/_ext/qs_docs.py``). With ``--profile`` it prints instead the
 ``set-resources`` block of ``profiles/slurm/config.yaml``: per rule, ``mem_mb`` twice
 the peak RSS (rounded up to 250 MB, at least 500), ``runtime`` ten times the largest
 job's wall time (in minutes, at least 5) and ``cpus_per_task`` 1 (every rule is
@@ -36,6 +39,8 @@ import pandas as pd
 import yaml
 
 REPO = Path(__file__).resolve().parents[1]
+DOCS_TABLE = REPO / "docs" / "data" / "rule_resources.md"
+"""The committed per-rule table of the reference run, which the docs render."""
 SAMPLING_INTERVAL_S = 0.5  # snakemake.benchmark.BENCHMARK_INTERVAL_SHORT
 RULE = re.compile(r'^rule (\w+):.*?^    benchmark:\n        "([^"]+)"', re.MULTILINE | re.DOTALL)
 
@@ -129,6 +134,12 @@ def markdown(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def write_table(table: pd.DataFrame, path: Path = DOCS_TABLE) -> None:
+    """Store the table for the docs: :func:`markdown`'s text."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(markdown(table) + "\n")
+
+
 def slurm_resources(table: pd.DataFrame) -> dict[str, dict[str, int]]:
     """Per-rule SLURM requests with a margin over what the rule measured."""
     resources = {}
@@ -144,12 +155,18 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--workdir", type=Path, default=REPO, help="the run's directory")
     parser.add_argument("--profile", action="store_true", help="print SLURM set-resources")
+    parser.add_argument(
+        "--write", action="store_true", help=f"write {DOCS_TABLE.relative_to(REPO)}"
+    )
     args = parser.parse_args()
     table = rule_table(args.workdir, rule_patterns())
     if table.empty:
         raise SystemExit(f"no benchmark files under {args.workdir / 'benchmarks'}: run first")
     if args.profile:
         print(yaml.safe_dump({"set-resources": slurm_resources(table)}, sort_keys=False))
+    elif args.write:
+        write_table(table)
+        print(f"wrote {len(table)} rules into {DOCS_TABLE}")
     else:
         print(markdown(table))
 
