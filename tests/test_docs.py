@@ -1,7 +1,8 @@
 """The docs: every Python example runs, the site builds with -W, and it opens in a real
 browser without console errors.
 
-Each page's ```python blocks run in order in one namespace, from the repository root
+Each page's ```python blocks (and the README's) run in order in one namespace, from the
+repository root
 (the examples read ``data/hbedb_sample``). The build uses an empty results tree and
 empty benchmarks (the figures' "not built yet" notes, the committed per-rule table),
 in a temporary output folder; ``docs/check_site.py`` then opens it in headless Chromium
@@ -25,7 +26,9 @@ from snakemake_runs import REPO
 matplotlib.use("Agg")
 
 DOCS = REPO / "docs"
-PAGES = sorted(p for p in DOCS.rglob("*.md") if not {"_build", "_generated"} & set(p.parts))
+PAGES = [REPO / "README.md"] + sorted(
+    p for p in DOCS.rglob("*.md") if not {"_build", "_generated"} & set(p.parts)
+)
 FENCE = re.compile(r"^```python\n(.*?)^```$", re.MULTILINE | re.DOTALL)
 SPHINX = Path(sys.executable).with_name("sphinx-build")
 
@@ -45,7 +48,7 @@ def test_the_extractor_finds_blocks_and_only_python_ones():
     assert len(_with_examples()) >= 2  # the own-recordings walk-through and the HBEDB page
 
 
-@pytest.mark.parametrize("page", _with_examples(), ids=lambda p: str(p.relative_to(DOCS)))
+@pytest.mark.parametrize("page", _with_examples(), ids=lambda p: str(p.relative_to(REPO)))
 def test_every_python_example_runs(page, monkeypatch):
     monkeypatch.chdir(REPO)
     namespace: dict = {"__name__": f"docs_{page.stem}"}

@@ -1,12 +1,14 @@
-"""bench/rule_resources.py on hand-written benchmark files, Snakemake's ``NA`` included."""
+"""bench/rule_resources.py on hand-written benchmark files, Snakemake's ``NA`` included,
+and the per-rule table it writes for the docs' performance page."""
 
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 
 import pytest
-from snakemake_runs import load_rule_resources
+from snakemake_runs import REPO, declared_rules, load_rule_resources
 
 HEADER = "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
 
@@ -48,3 +50,28 @@ def test_a_garbled_memory_column_is_an_error(tmp_path):
     write_bench(tmp_path / "benchmarks/tiny.tsv", 0.3, "lots")
     with pytest.raises(ValueError):
         module.rule_table(tmp_path, {"tiny": "benchmarks/tiny.tsv"})
+
+
+def test_write_stores_the_markdown_table_for_the_docs(tmp_path):
+    module = load_rule_resources()
+    write_bench(tmp_path / "benchmarks/tiny.tsv", 2.5, "120.4")
+    write_bench(tmp_path / "benchmarks/big.tsv", 30.0, "512.6")
+    patterns = {"tiny": "benchmarks/tiny.tsv", "big": "benchmarks/big.tsv"}
+    table = module.rule_table(tmp_path, patterns)
+    out = tmp_path / "docs/data/rule_resources.md"
+    module.write_table(table, out)
+    text = out.read_text()
+    assert text == module.markdown(table) + "\n"
+    assert "| `big` | 1 | 30.0 | 30.0 | 513 |" in text
+    assert "| **all rules** | 2 | 32.5 | 30.0 | 513 |" in text
+    assert module.DOCS_TABLE == REPO / "docs" / "data" / "rule_resources.md"
+
+
+def test_the_docs_table_has_a_row_for_every_rule_of_the_workflow():
+    """The committed table (the docs' performance page) is regenerated when rules change:
+    ``python bench/rule_resources.py --write`` after a full run."""
+    text = (REPO / "docs" / "data" / "rule_resources.md").read_text()
+    rows = re.findall(r"^\| `(\w+)` \| (\d+) \|", text, flags=re.MULTILINE)
+    assert {rule for rule, _ in rows} == declared_rules()
+    total = re.search(r"^\| \*\*all rules\*\* \| (\d+) \|", text, flags=re.MULTILINE)
+    assert int(total.group(1)) == sum(int(jobs) for _, jobs in rows)

@@ -713,7 +713,7 @@ def test_at_j1_killed_mid_simulation_the_rerun_gives_the_j2_tables(small_run, tm
 
 
 def test_every_rule_leaves_its_own_benchmark_file(small_run):
-    """bench/rule_resources.py (the README's per-rule table) sees every rule, each
+    """bench/rule_resources.py (the docs' per-rule table) sees every rule, each
     benchmark file matched by exactly one rule's pattern.
 
     Snakemake samples memory at a job's start and every 0.5 s, so a job shorter than
