@@ -58,13 +58,17 @@ html_favicon = "_static/favicon.svg"
 html_context = {"default_mode": "auto"}
 html_theme_options = {
     "navigation_with_keys": False,
+    "collapse_navigation": True,
+    "header_links_before_dropdown": 5,
     "show_toc_level": 2,
     "footer_start": ["copyright"],
     "footer_end": [],
     "secondary_sidebar_items": ["page-toc"],
     "article_header_start": ["breadcrumbs"],
 }
-html_sidebars = {"**": ["sidebar-nav-bs"]}
+# the API's 200-odd stub pages get no section sidebar: each would render the whole API
+# toctree (a quadratic build); the API page and the breadcrumbs lead back
+html_sidebars = {"api/generated/*": []}
 html_show_sourcelink = False
 html_copy_source = False
 

@@ -113,6 +113,9 @@ def test_the_site_builds_with_warnings_as_errors(built_site):
 
 def test_without_results_each_figure_says_it_is_not_built(built_site):
     page = (built_site / "studies" / "lee-scalar.html").read_text()
+    claims_table = page.split('id="claims"', 1)[1].split("</section>", 1)[0]
+    assert "OLS bias is zero at a = 0" in claims_table  # the claims spec's statement
+    assert "Our values are not built yet" in claims_table
     figures = page.split('id="figures"', 1)[1].split("</section>", 1)[0]
     for name in ("fig1", "fig2"):
         assert f"Figure not built yet: results/lee2021/scalar/figures/{name}.png" in figures
@@ -160,11 +163,18 @@ def test_with_results_the_figures_are_copied_and_shown(built_site, tmp_path):
     ax.plot([0, 1])
     fig.savefig(figure, dpi=20)
     plt.close(fig)
+    claims = "id,paper,where,statement,paper_value,ours,criterion,verdict,reason\n"
+    claims += "lee_ols_zero_bias_at_a0,Lee et al.,Fig. 1,s,0.0,0.00123,tol,reproduced,\n"
+    (tmp_path / "results/claims.csv").write_text(claims)
     proc = _build(tmp_path, tmp_path / "results")
     assert proc.returncode == 0, proc.stdout + proc.stderr
     page = (tmp_path / "html/studies/lee-scalar.html").read_text()
     assert "Figure not built yet: results/lee2021/scalar/figures/fig1.png" not in page
     assert "Figure not built yet: results/lee2021/scalar/figures/fig2.png" in page
+    claims_table = page.split('id="claims"', 1)[1].split("</section>", 1)[0]
+    assert "0.00123" in claims_table and "reproduced" in claims_table
+    assert "not in claims.csv" in claims_table  # the claims the fake table lacks
+    assert "Our values are not built yet" not in claims_table
     images = list((tmp_path / "html/_images").glob("fig1*.png"))
     assert images and images[0].read_bytes() == figure.read_bytes()
 
