@@ -66,9 +66,10 @@ html_theme_options = {
     "secondary_sidebar_items": ["page-toc"],
     "article_header_start": ["breadcrumbs"],
 }
-# the API's 200-odd stub pages get no section sidebar: each would render the whole API
-# toctree (a quadratic build); the API page and the breadcrumbs lead back
-html_sidebars = {"api/generated/*": []}
+# no section sidebar: every page is a top-level entry of the header (the section sidebar
+# would be empty), and on the API's 200-odd stub pages it would render the whole API
+# toctree (a quadratic build); the breadcrumbs and the page's own contents remain
+html_sidebars: dict[str, list[str]] = {"**": []}
 html_show_sourcelink = False
 html_copy_source = False
 
