@@ -223,7 +223,8 @@ def main(argv: list[str] | None = None) -> int:
     """Check the site; print one line per page; 1 if any page had an error."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("site", type=Path, help="the built HTML folder (docs/_build/html)")
-    parser.add_argument("--chromium", default=shutil.which("chromium") or "/usr/bin/chromium")
+    found = (shutil.which(n) for n in ("chromium", "chromium-browser", "google-chrome"))
+    parser.add_argument("--chromium", default=next(filter(None, found), "/usr/bin/chromium"))
     args = parser.parse_args(argv)
     results = check_site(args.site, args.chromium)
     for page, errors in results.items():

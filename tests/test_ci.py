@@ -72,6 +72,7 @@ def test_the_reproduction_uploads_everything_a_reader_needs_even_after_a_failure
         "results/claims.csv",
         "results/report.html",
         "results/rule_resources.md",
+        "results/docs/",
     ):
         assert needed in paths, needed
     # the full config: the reproduction runs the README's command 1, on config/config.yaml
@@ -127,3 +128,4 @@ def test_every_ci_step_runs_verbatim_in_a_fresh_clone(small_run, tmp_path):
     table = (clone / "results/rule_resources.md").read_text()
     assert "| rule |" in table and "masani2014_simulation_simulate" in table
     assert "<html" in (clone / "results/report.html").read_text()[:2000].lower()
+    assert (clone / "results/docs/index.html").exists()

@@ -74,7 +74,13 @@ jobs:
       - name: Per-rule time and memory
         if: always()
         run: .venv/bin/python bench/rule_resources.py > results/rule_resources.md
-      - name: Upload figures, tables, claims, report and per-rule table
+      - name: Documentation site, with this run's figures, claims and per-rule table
+        if: always()
+        run: .venv/bin/sphinx-build -W -b html docs results/docs
+      - name: The site in a headless browser (no console error on three pages)
+        if: always()
+        run: .venv/bin/python docs/check_site.py results/docs
+      - name: Upload figures, tables, claims, report, per-rule table and docs site
         if: always()
         uses: actions/upload-artifact@v6
         with:
@@ -87,3 +93,4 @@ jobs:
             results/claims.csv
             results/report.html
             results/rule_resources.md
+            results/docs/
