@@ -24,7 +24,7 @@ jobs:
         with:
           python-version: "3.11"
       - id: cache
-        uses: actions/cache@v4
+        uses: actions/cache@v5
         with:
           path: .venv
           key: venv-${{ runner.os }}-py311-${{ hashFiles('envs/requirements.txt', 'pyproject.toml') }}
@@ -42,7 +42,7 @@ jobs:
       - uses: actions/setup-python@v6
         with:
           python-version: "3.11"
-      - uses: actions/cache/restore@v4
+      - uses: actions/cache/restore@v5
         with:
           path: .venv
           key: venv-${{ runner.os }}-py311-${{ hashFiles('envs/requirements.txt', 'pyproject.toml') }}
@@ -61,7 +61,7 @@ jobs:
       - uses: actions/setup-python@v6
         with:
           python-version: "3.11"
-      - uses: actions/cache/restore@v4
+      - uses: actions/cache/restore@v5
         with:
           path: .venv
           key: venv-${{ runner.os }}-py311-${{ hashFiles('envs/requirements.txt', 'pyproject.toml') }}
