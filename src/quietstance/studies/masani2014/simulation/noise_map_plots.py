@@ -11,6 +11,7 @@ from collections.abc import Sequence
 import matplotlib
 import numpy as np
 import pandas as pd
+from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.ticker import NullLocator
 
@@ -104,20 +105,45 @@ def plot_noise_map(
     True
     """
     by_id = {c["id"]: c for c in claims}
-    rho21 = np.sort(table["rho21"].unique())
-    rho32 = np.sort(table["rho32"].unique())
-    shape = (rho32.size, rho21.size)
-
-    def grid(column: str) -> np.ndarray:
-        out = np.full(shape, np.nan)
-        out[table["j"].to_numpy(), table["i"].to_numpy()] = table[column].to_numpy(float)
-        return out
-
-    x_edges, y_edges = _edges(rho21), _edges(rho32)
-    cmap = matplotlib.colors.ListedColormap(["#d9d9d9", "#1b9e77"])
+    edges = (_edges(np.sort(table["rho21"].unique())), _edges(np.sort(table["rho32"].unique())))
     fig, axes = plt.subplots(4, 4, figsize=(15, 14), sharex=True, sharey=True)
     flat = axes.ravel()
-    panels = [
+    panels = _claim_panels(by_id)
+    for ax, (column, title, criterion) in zip(flat, panels, strict=False):
+        _draw_holds(ax, table, column, title, criterion, edges)
+    n = len(panels)
+    _draw_rms(fig, flat[n : n + 2], table, edges)
+    _draw_plausibility(fig, flat[n + 2], table, edges, bound_m)
+    for ax in flat[: n + 3]:
+        _draw_marks(ax, marks)
+    _draw_legend(flat[n + 3])
+    for ax in flat[n + 4 :]:
+        ax.axis("off")
+    _format_axes(axes)
+    fig.suptitle(
+        "Masani et al.'s simulation claims across noise-amplitude mixes (from the stored "
+        "covariances; the RMS panels at the configured overall scale)",
+        fontsize=11,
+    )
+    fig.tight_layout(rect=(0, 0, 1, 0.97))
+    return fig
+
+
+_Edges = tuple[np.ndarray, np.ndarray]
+_HOLDS_CMAP = matplotlib.colors.ListedColormap(["#d9d9d9", "#1b9e77"])
+
+
+def _grid(table: pd.DataFrame, column: str) -> np.ndarray:
+    """One column of the map's table as a (rho32, rho21) array, NaN where no cell."""
+    shape = (table["rho32"].nunique(), table["rho21"].nunique())
+    out = np.full(shape, np.nan)
+    out[table["j"].to_numpy(), table["i"].to_numpy()] = table[column].to_numpy(float)
+    return out
+
+
+def _claim_panels(by_id: dict[str, dict]) -> list[tuple[str, str, str]]:
+    """Return the claim and region panels: (holds column, title, criterion text)."""
+    return [
         *[(f"holds_{c}", MAP_LABELS.get(c, c), _criterion_text(by_id[c])) for c in MAP_LABELS],
         ("holds_all", "All ten claims hold", ""),
         (
@@ -127,65 +153,52 @@ def plot_noise_map(
         ),
     ]
 
-    def mark(ax) -> None:
-        for _, m in marks.iterrows():
-            style, size = _MARK_STYLE["configured" if m["mark"] == "configured" else "cohort"]
-            ax.plot(
-                m["rho21"],
-                m["rho32"],
-                style,
-                ms=size,
-                mfc="white" if style == "o" else "k",
-                mec="k",
-                mew=1.2,
-                zorder=5,
-            )
-            if m["mark"] != "configured":
-                ax.annotate(
-                    m["mark"].removeprefix("cohort "),
-                    (m["rho21"], m["rho32"]),
-                    xytext=(5, 4),
-                    textcoords="offset points",
-                    fontsize=7,
-                )
 
-    for ax, (column, title, criterion) in zip(flat, panels, strict=False):
-        holds = grid(column)
-        ax.pcolormesh(x_edges, y_edges, holds, cmap=cmap, vmin=0, vmax=1, shading="flat")
-        share = 100 * np.nanmean(holds)
-        sub = (
-            f"{criterion}; holds in {share:.0f} % of the map"
-            if criterion
-            else (f"holds in {share:.1f} % of the map")
-        )
-        ax.set_title(f"{title}\n{sub}", fontsize=8.5, loc="left")
-        mark(ax)
-    n = len(panels)
-    for ax, (column, title, norm) in zip(
-        flat[n : n + 2],
+def _draw_holds(
+    ax: Axes, table: pd.DataFrame, column: str, title: str, criterion: str, edges: _Edges
+) -> None:
+    """One claim or region panel: where it holds, and the share of the map that holds."""
+    holds = _grid(table, column)
+    ax.pcolormesh(*edges, holds, cmap=_HOLDS_CMAP, vmin=0, vmax=1, shading="flat")
+    share = 100 * np.nanmean(holds)
+    sub = (
+        f"{criterion}; holds in {share:.0f} % of the map"
+        if criterion
+        else (f"holds in {share:.1f} % of the map")
+    )
+    ax.set_title(f"{title}\n{sub}", fontsize=8.5, loc="left")
+
+
+def _draw_rms(fig: Figure, axes: Sequence[Axes], table: pd.DataFrame, edges: _Edges) -> None:
+    """Draw the two RMS panels (COM, COP) at the configured overall scale, log colour."""
+    for ax, (column, title) in zip(
+        axes,
         [
-            ("median_com_rms_mm", "median COM displacement RMS (mm)", "log"),
-            ("median_cop_rms_mm", "median COP displacement RMS (mm)", "log"),
+            ("median_com_rms_mm", "median COM displacement RMS (mm)"),
+            ("median_cop_rms_mm", "median COP displacement RMS (mm)"),
         ],
         strict=True,
     ):
-        values = grid(column)
+        values = _grid(table, column)
         mesh = ax.pcolormesh(
-            x_edges,
-            y_edges,
+            *edges,
             values,
             cmap="viridis",
             shading="flat",
             norm=matplotlib.colors.LogNorm(np.nanmin(values), np.nanmax(values))
-            if norm == "log" and np.nanmin(values) > 0
+            if np.nanmin(values) > 0
             else None,
         )
         fig.colorbar(mesh, ax=ax, fraction=0.046, pad=0.02)
         ax.set_title(f"{title}\nat the configured overall scale", fontsize=8.5, loc="left")
-        mark(ax)
-    ax = flat[n + 2]
-    share = grid("n_implausible") / grid("n_sims")
-    mesh = ax.pcolormesh(x_edges, y_edges, 100 * share, cmap="magma_r", vmin=0, shading="flat")
+
+
+def _draw_plausibility(
+    fig: Figure, ax: Axes, table: pd.DataFrame, edges: _Edges, bound_m: float
+) -> None:
+    """Draw the share of simulations whose COP would leave the feet (bound ``bound_m``, m)."""
+    share = _grid(table, "n_implausible") / _grid(table, "n_sims")
+    mesh = ax.pcolormesh(*edges, 100 * share, cmap="magma_r", vmin=0, shading="flat")
     fig.colorbar(mesh, ax=ax, fraction=0.046, pad=0.02)
     ax.set_title(
         f"% of simulations whose COP would leave the feet\n(RMS or expected peak > "
@@ -193,9 +206,35 @@ def plot_noise_map(
         fontsize=8.5,
         loc="left",
     )
-    mark(ax)
-    legend = flat[n + 3]
-    legend.axis("off")
+
+
+def _draw_marks(ax: Axes, marks: pd.DataFrame) -> None:
+    """Mark the configured mix (star) and the cohort's groups (labelled circles)."""
+    for _, m in marks.iterrows():
+        style, size = _MARK_STYLE["configured" if m["mark"] == "configured" else "cohort"]
+        ax.plot(
+            m["rho21"],
+            m["rho32"],
+            style,
+            ms=size,
+            mfc="white" if style == "o" else "k",
+            mec="k",
+            mew=1.2,
+            zorder=5,
+        )
+        if m["mark"] != "configured":
+            ax.annotate(
+                m["mark"].removeprefix("cohort "),
+                (m["rho21"], m["rho32"]),
+                xytext=(5, 4),
+                textcoords="offset points",
+                fontsize=7,
+            )
+
+
+def _draw_legend(ax: Axes) -> None:
+    """Draw the legend panel: the two colours and the two marks."""
+    ax.axis("off")
     handles = [
         matplotlib.patches.Patch(color="#1b9e77", label="claim holds"),
         matplotlib.patches.Patch(color="#d9d9d9", label="claim does not hold"),
@@ -213,10 +252,12 @@ def plot_noise_map(
             label="synthetic cohort group (geometric mean)",
         ),
     ]
-    legend.legend(handles=handles, loc="center", frameon=False, fontsize=9)
-    for ax in flat[n + 4 :]:
-        ax.axis("off")
-    for ax in flat:
+    ax.legend(handles=handles, loc="center", frameon=False, fontsize=9)
+
+
+def _format_axes(axes: np.ndarray) -> None:
+    """Log axes with decade ticks only; axis labels on the outer row and column."""
+    for ax in axes.ravel():
         ax.set_xscale("log")
         ax.set_yscale("log")
         # decade ticks only: the minor ticks of 16 shared log axes were more than half
@@ -227,10 +268,3 @@ def plot_noise_map(
         ax.set_xlabel("σ2/σ1: motor / sensory noise (N m/rad)", fontsize=8)
     for ax in axes[:, 0]:
         ax.set_ylabel("σ3/σ2: neuro-mechanical / motor noise", fontsize=8)
-    fig.suptitle(
-        "Masani et al.'s simulation claims across noise-amplitude mixes (from the stored "
-        "covariances; the RMS panels at the configured overall scale)",
-        fontsize=11,
-    )
-    fig.tight_layout(rect=(0, 0, 1, 0.97))
-    return fig
