@@ -241,8 +241,8 @@ identification:
     laser_d: [0.0, 1.0e-5, 1.0e-4]  # sensor-noise grid: laser SD (m)
     cop_ap: [0.0, 5.0e-5, 5.0e-4]  # and COP SD (m)
   default_sensors: {laser_d: 1.0e-5, cop_ap: 5.0e-5}  # the grid cell of the headline numbers
-  method1: {m: 10, first_lag: 2}  # model 1 (Lee's delay-free fit): CR(m) and its first lag
-  method2:
+  model1: {m: 10, first_lag: 2}  # model 1 (Lee's delay-free fit): CR(m) and its first lag
+  model2:
     # model 2 (Masani's delayed PID): 1/wn candidates (s)
     inv_omega_n_grid: {min: 0.06, max: 0.14, n: 9}
     torque_lags: [1, 2, 3, 5, 8, 13]  # torque lags used as instruments (samples)

@@ -14,7 +14,7 @@ from quietstance.claims import evaluate, to_markdown
 def root(tmp_path):
     pd.DataFrame(
         {
-            "method": ["OLS", "OLS", "CR", "CR"],
+            "estimator": ["OLS", "OLS", "CR", "CR"],
             "a": [-0.5, 0.5, -0.5, 0.5],
             "err": [0.2, -0.3, 0.01, -0.02],
             "g": [1, 2, 1, 2],
@@ -40,7 +40,7 @@ def claim(ours, paper, criterion):
     ("ours", "paper", "criterion", "value", "verdict"),
     [
         (
-            {"select": {"method": "OLS"}, "column": "err", "reduce": "max_abs"},
+            {"select": {"estimator": "OLS"}, "column": "err", "reduce": "max_abs"},
             0.3,
             {"tolerance": 0.0},
             "0.3",
@@ -48,7 +48,7 @@ def claim(ours, paper, criterion):
         ),
         (
             {
-                "select": {"method": "CR", "a": {"abs_min": 0.5}},
+                "select": {"estimator": "CR", "a": {"abs_min": 0.5}},
                 "column": "err",
                 "reduce": "max_abs",
             },
@@ -58,7 +58,7 @@ def claim(ours, paper, criterion):
             "differs",
         ),
         (
-            {"select": {"method": "CR", "a": 0.5}, "column": "err"},
+            {"select": {"estimator": "CR", "a": 0.5}, "column": "err"},
             -0.02,
             {"tolerance": 1e-12},
             "-0.02",
@@ -67,7 +67,7 @@ def claim(ours, paper, criterion):
         ({"reduce": "count"}, 4, {"tolerance": 0}, "4", "reproduced"),
         ({"reduce": "count"}, 6, {"tolerance": 1}, "4", "differs"),
         (
-            {"column": "err", "reduce": "top_k", "k": 2, "label": "method"},
+            {"column": "err", "reduce": "top_k", "k": 2, "label": "estimator"},
             "CR, OLS",
             {"equals": "CR, OLS"},
             "CR, OLS",
@@ -75,7 +75,7 @@ def claim(ours, paper, criterion):
         ),
         (
             {
-                "select": {"method": "OLS"},
+                "select": {"estimator": "OLS"},
                 "column": "err",
                 "reduce": "monotonic",
                 "by": "g",
@@ -88,7 +88,7 @@ def claim(ours, paper, criterion):
             "reproduced",
         ),
         (
-            {"select": {"method": "nope"}, "column": "err", "reduce": "max"},
+            {"select": {"estimator": "nope"}, "column": "err", "reduce": "max"},
             1.0,
             {"above": 0.0},
             "",
@@ -108,7 +108,7 @@ def test_reductions_and_criteria(root, ours, paper, criterion, value, verdict):
     [
         ({"select": {"methd": "CR"}, "column": "err", "reduce": "max"}, "column 'methd'"),
         ({"select": {"a": {"near": 0}}, "column": "err", "reduce": "max"}, "operator 'near'"),
-        ({"select": {"method": "CR"}, "column": "err"}, "needs one row"),
+        ({"select": {"estimator": "CR"}, "column": "err"}, "needs one row"),
         ({"column": "err", "reduce": "median"}, "reduction 'median'"),
     ],
     ids=["mistyped-column", "unknown-operator", "value-of-several-rows", "unknown-reduction"],

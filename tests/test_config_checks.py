@@ -123,12 +123,12 @@ def test_each_cross_key_check_names_both_keys(path, value, keys):
 
 def test_too_few_instruments_for_model_2_name_both_keys():
     cfg = _edit("identification.fs", 25.0)  # tau fs = 2: no lean lag in 3..2
-    cfg["identification"]["method2"]["torque_lags"] = [1, 2]
+    cfg["identification"]["model2"]["torque_lags"] = [1, 2]
     problems = check_config(cfg)
     assert len(problems) == 1, problems
-    for key in ("identification.method2.torque_lags", "identification.fs", "2 instruments"):
+    for key in ("identification.model2.torque_lags", "identification.fs", "2 instruments"):
         assert key in problems[0], (key, problems[0])
-    cfg["identification"]["method2"]["torque_lags"] = [1, 2, 3, 5, 8]
+    cfg["identification"]["model2"]["torque_lags"] = [1, 2, 3, 5, 8]
     assert check_config(cfg) == []
 
 

@@ -131,8 +131,8 @@ def test_cr_gain_error_falls_as_trials_grow_longer_and_ols_does_not():
             yw_max_order=2,
             rng=make_rng(4, "consistency", n_steps),
         )
-        cr.append(table.loc[table["method"] == "CR(10)", "e_K"].mean())
-        ols.append(table.loc[table["method"] == "OLS", "e_K"].mean())
+        cr.append(table.loc[table["estimator"] == "CR(10)", "e_K"].mean())
+        ols.append(table.loc[table["estimator"] == "OLS", "e_K"].mean())
     # 16 times longer: 1/4 of the error in expectation; allow for six iterations' scatter
     assert cr[1] < 0.5 * cr[0]
     assert min(ols) > 0.5 and ols[1] > 0.8 * ols[0]
@@ -202,5 +202,5 @@ def test_identification_table_is_tidy():
         rng=make_rng(1, "tidy"),
     )
     assert len(table) == 2 * 1 * 2 * 3
-    assert set(table["method"]) == {"OLS", "CR(5)", "YW-AIC"}
+    assert set(table["estimator"]) == {"OLS", "CR(5)", "YW-AIC"}
     assert (table["e_A"] > 0).all() and (table["e_K"] > 0).all()

@@ -101,7 +101,7 @@ def test_ols_and_iv_equal_statsmodels_on_the_same_design():
     thetas = [th + 2e-5 * rng.standard_normal(th.size) for th in thetas]
     start = int(1.0 * FS) + 8 + 3
     x, y = _stacked_design(thetas, torques, start)
-    ols = fit_delayed_pid(thetas, torques, FS, TAU, 0.1, method="ols", discard_s=1.0)
+    ols = fit_delayed_pid(thetas, torques, FS, TAU, 0.1, estimator="ols", discard_s=1.0)
     ref = sm.OLS(y, x).fit()
     np.testing.assert_allclose([ols.gains[g] for g in GAINS], ref.params[:5], rtol=1e-7)
     np.testing.assert_allclose(ols.cov, ref.cov_params()[:5, :5], rtol=1e-6)
@@ -115,7 +115,7 @@ def test_ols_and_iv_equal_statsmodels_on_the_same_design():
         dummies[:, t] = 1.0
         zs.append(np.hstack([np.column_stack(z), dummies])[start:])
     iv = fit_delayed_pid(
-        thetas, torques, FS, TAU, 0.1, method="iv", discard_s=1.0, torque_lags=[1, 2, 3, 5]
+        thetas, torques, FS, TAU, 0.1, estimator="iv", discard_s=1.0, torque_lags=[1, 2, 3, 5]
     )
     ref_iv = IV2SLS(y, x, np.vstack(zs)).fit()
     # the lean at lags 3..8 is nearly collinear (cond(Z'Z) ~ 1e10): agreement to 1e-4
@@ -160,7 +160,7 @@ def test_with_sensor_noise_cr_error_falls_with_record_length_and_ols_bias_stays(
         noisy = theta + 0.01 * theta.std() * rng.standard_normal(theta.size)
         for n in (10_000, 100_000):
             for est, how in (("CR", "cr"), ("OLS", "ols")):
-                _, b = fit_delay_free([noisy[:n]], FS, 520.0, 58.0, method=how, discard_s=0.0)
+                _, b = fit_delay_free([noisy[:n]], FS, 520.0, 58.0, estimator=how, discard_s=0.0)
                 errors[(est, n)].append(b / 215.0 - 1.0)
     rms = {k: float(np.sqrt(np.mean(np.square(v)))) for k, v in errors.items()}
     assert rms[("CR", 100_000)] < rms[("CR", 10_000)] / 2.5
@@ -174,7 +174,7 @@ def test_noise_free_long_records_recover_the_gains_as_far_as_sway_can_tell_them_
     within 2 %, and every gain within 4 Cramer-Rao standard errors of the truth (which
     is all 10,000 s of sway can give: the bound is the loop's, not the estimator's)."""
     thetas, torques = _white_trials(4, 2500.0, seed=2)
-    fit = fit_delayed_pid(thetas, torques, FS, TAU, SUBJECT["inv_omega_n"], method="ols")
+    fit = fit_delayed_pid(thetas, torques, FS, TAU, SUBJECT["inv_omega_n"], estimator="ols")
     truth = true_values(SUBJECT, LOOP["b"])
     # the analysis here uses the true mass: the torque is exact, the test is the method's
     k_plus_kp = fit.gains["k"] + fit.gains["kp"]
@@ -266,12 +266,16 @@ def test_the_noise_grid_fits_equal_fitting_each_cells_signals():
     lean = [np.stack([t, z]) for t, z in zip(thetas, z_l, strict=True)]
     torque = [np.stack([t, z]) for t, z in zip(torques, z_c, strict=True)]
     weights = [([1.0, sl], [1.0, sc]) for sl, sc in cells]
-    model2 = fit_delayed_pid_grid(lean, torque, weights, FS, TAU, 0.1, method="both")
-    model1 = fit_delay_free_grid(lean, [w for w, _ in weights], FS, 520.0, 58.0, method="both")
+    model2 = fit_delayed_pid_grid(lean, torque, weights, FS, TAU, 0.1, estimators=("ols", "iv"))
+    model1 = fit_delay_free_grid(
+        lean, [w for w, _ in weights], FS, 520.0, 58.0, estimators=("cr", "ols")
+    )
     for (sl, sc), fits2, fits1 in zip(cells, model2, model1, strict=True):
         th = [t + sl * z for t, z in zip(thetas, z_l, strict=True)]
         tq = [t + sc * z for t, z in zip(torques, z_c, strict=True)]
-        direct = fit_delayed_pid(th, tq, FS, TAU, 0.1, method="both")
+        direct = {
+            how: fit_delayed_pid(th, tq, FS, TAU, 0.1, estimator=how) for how in ("ols", "iv")
+        }
         for how in ("ols", "iv"):
             got = np.array([fits2[how].gains[g] for g in GAINS])
             ref = np.array([direct[how].gains[g] for g in GAINS])
@@ -282,7 +286,7 @@ def test_the_noise_grid_fits_equal_fitting_each_cells_signals():
             assert np.all(np.abs(got - ref) < tol * se), (how, (got - ref) / se)
             np.testing.assert_allclose(fits2[how].cov, direct[how].cov, rtol=1e-4)
         for how in ("ols", "cr"):
-            ref = fit_delay_free(th, FS, 520.0, 58.0, method=how)
+            ref = fit_delay_free(th, FS, 520.0, 58.0, estimator=how)
             np.testing.assert_allclose(fits1[how], ref, rtol=1e-9)
     with pytest.raises(ValueError, match="cell 0: give 2 finite lean"):
         fit_delayed_pid_grid(lean, torque, [([1.0], [1.0, 0.0])], FS, TAU, 0.1)
@@ -318,20 +322,34 @@ def test_bad_inputs_are_refused_naming_what_is_wrong():
     with pytest.raises(ValueError, match="whole number"):
         pid_nms_regressors(theta, 100.0, 0.085, 0.1)
     with pytest.raises(ValueError, match="theta instrument lags"):
-        fit_delayed_pid([theta], [theta], 100.0, 0.08, 0.1, method="iv", theta_lags=[3, 9])
+        fit_delayed_pid([theta], [theta], 100.0, 0.08, 0.1, estimator="iv", theta_lags=[3, 9])
     with pytest.raises(ValueError, match="theta lag"):  # its noise is in the rate
-        fit_delayed_pid([theta], [theta], 100.0, 0.08, 0.1, method="iv", theta_lags=[2])
+        fit_delayed_pid([theta], [theta], 100.0, 0.08, 0.1, estimator="iv", theta_lags=[2])
     with pytest.raises(ValueError, match="at least 5 instruments"):  # tau fs = 2: no lean lag
-        fit_delayed_pid([theta], [theta], 25.0, 0.08, 0.1, method="iv", torque_lags=[1, 2])
-    with pytest.raises(ValueError, match="method"):
-        fit_delayed_pid([theta], [theta], 100.0, 0.08, 0.1, method="lasso")
+        fit_delayed_pid([theta], [theta], 25.0, 0.08, 0.1, estimator="iv", torque_lags=[1, 2])
+    with pytest.raises(ValueError, match="estimators must be distinct names among 'ols', 'iv'"):
+        fit_delayed_pid([theta], [theta], 100.0, 0.08, 0.1, estimator="lasso")
+    with pytest.raises(ValueError, match="estimators must be distinct names"):
+        fit_delayed_pid_grid(
+            [theta[None]],
+            [theta[None]],
+            [([1.0], [1.0])],
+            100.0,
+            0.08,
+            0.1,
+            estimators=("ols", "ols"),
+        )
+    with pytest.raises(TypeError, match="sequence of names"):
+        fit_delay_free_grid([theta[None]], [[1.0]], 100.0, 500.0, 60.0, estimators="cr")
+    with pytest.raises(ValueError, match="estimator must be 'cr' or 'ols'"):
+        fit_delay_free([theta], 100.0, 500.0, 60.0, estimator="iv")
     with pytest.raises(ValueError, match="no sway"):
         fit_delayed_pid([theta], [theta], 100.0, 0.08, 0.1)
     with pytest.raises(ValueError, match="one length"):
         fit_delay_free([np.ones(300), np.ones(400)], 100.0, 500.0, 60.0)
 
 
-def test_the_group_comparison_puts_the_truths_test_beside_each_methods():
+def test_the_group_comparison_puts_the_truths_test_beside_each_models():
     rng = np.random.default_rng(5)
     rows = []
     for i in range(12):
@@ -342,7 +360,7 @@ def test_the_group_comparison_puts_the_truths_test_beside_each_methods():
                 dict(
                     cohort="default",
                     design="white",
-                    method=2,
+                    model=2,
                     estimator=est,
                     quantity="k_plus_kp",
                     group=group,
@@ -458,12 +476,15 @@ def test_model_1_ignores_each_trials_mean_lean():
     trials = [_delay_free_loop(20_200, rng)[200:] for _ in range(2)]
     leaning = [trials[0] + 0.02, trials[1]]
     for how in ("cr", "ols"):
-        ref = fit_delay_free(trials, FS, 520.0, 58.0, method=how)
+        ref = fit_delay_free(trials, FS, 520.0, 58.0, estimator=how)
         np.testing.assert_allclose(
-            fit_delay_free(leaning, FS, 520.0, 58.0, method=how), ref, rtol=1e-6
+            fit_delay_free(leaning, FS, 520.0, 58.0, estimator=how), ref, rtol=1e-6
         )
-        grid = fit_delay_free_grid([t[None] for t in leaning], [[1.0]], FS, 520.0, 58.0, method=how)
-        np.testing.assert_allclose(grid[0], ref, rtol=1e-6)
+        grid = fit_delay_free_grid(
+            [t[None] for t in leaning], [[1.0]], FS, 520.0, 58.0, estimators=(how,)
+        )
+        assert list(grid[0]) == [how]
+        np.testing.assert_allclose(grid[0][how], ref, rtol=1e-6)
 
 
 def test_the_hbedb_figure_draws_every_reference_label():
@@ -476,7 +497,7 @@ def test_the_hbedb_figure_draws_every_reference_label():
 
     t = pd.DataFrame(
         [
-            dict(subject=s, group="Young", method=m, estimator=e, quantity=q, normalised=v)
+            dict(subject=s, group="Young", model=m, estimator=e, quantity=q, normalised=v)
             for s in ("1", "2")
             for m, q, v in (
                 (1, "k_eff", 1.1),

@@ -52,9 +52,9 @@ def test_fig2_table_does_not_depend_on_chunking():
 def test_fig1_table_is_tidy_and_complete():
     table = _fig1(2)
     assert len(table) == 3 * len(A) * 2 * 5  # methods x a x sigma_r x iterations
-    assert set(table["method"]) == {"OLS", "CR(1)", "CR(3)"}
-    assert table.loc[table["method"] == "OLS", "m"].isna().all()
-    assert set(table.loc[table["method"] == "CR(3)", "m"]) == {3}
+    assert set(table["estimator"]) == {"OLS", "CR(1)", "CR(3)"}
+    assert table.loc[table["estimator"] == "OLS", "m"].isna().all()
+    assert set(table.loc[table["estimator"] == "CR(3)", "m"]) == {3}
     np.testing.assert_allclose(table["sigma_v"], table["sigma_r"] * table["sigma_w"])
 
 
@@ -77,7 +77,7 @@ def test_fig1_estimates_are_those_of_the_library_on_the_same_draws():
             z = scalar_response(a, noise, sigma_v=sr).z
             ref = scalar_cr_estimate(scalar_autocorrelation(z, 4), 3)
             got = table[
-                (table["method"] == "CR(3)")
+                (table["estimator"] == "CR(3)")
                 & (table["iteration"] == 4)
                 & (table["sigma_r"] == sr)
                 & (table["a"] == a)
@@ -117,15 +117,15 @@ def test_summarise_matches_pandas_by_hand():
     table = _fig1(2)
     summary = mc.fig1_tables(table)
     row = summary[
-        (summary["method"] == "OLS") & (summary["sigma_r"] == 1.0) & (summary["a"] == 0.7)
+        (summary["estimator"] == "OLS") & (summary["sigma_r"] == 1.0) & (summary["a"] == 0.7)
     ].iloc[0]
-    sel = table[(table["method"] == "OLS") & (table["sigma_r"] == 1.0) & (table["a"] == 0.7)]
+    sel = table[(table["estimator"] == "OLS") & (table["sigma_r"] == 1.0) & (table["a"] == 0.7)]
     assert row["mean_error"] == pytest.approx(sel["error"].mean())
     assert row["sd_error"] == pytest.approx(np.std(sel["error"], ddof=1))
     assert row["n_iterations"] == 5
     assert row["ols_expected_error_eq17"] == pytest.approx(0.7 / (1 + (1 - 0.49)) - 0.7)
     assert row["median_error"] == pytest.approx(sel["error"].median())
-    cr_rows = summary[summary["method"] != "OLS"]
+    cr_rows = summary[summary["estimator"] != "OLS"]
     assert cr_rows["ols_expected_error_eq17"].isna().all()
 
 

@@ -186,12 +186,15 @@ def test_an_old_config_is_refused_naming_the_old_and_new_keys():
     old = yaml.safe_load(SMALL.read_text())
     loop = old.pop("loop")
     old["masani2014"]["simulation"].update(loop)
+    ident = old["identification"]
+    ident["method1"], ident["method2"] = ident.pop("model1"), ident.pop("model2")
     schema = yaml.safe_load((REPO / "workflow/schemas/config.schema.yaml").read_text())
     with pytest.raises(ConfigError) as info:
         validate(old, schema)
     text = str(info.value)
     for old_key, new_key in MOVED_KEYS.items():
         assert f"'{old_key}' has moved to '{new_key}'" in text
+    assert "renamed: the identification's two models are model 1" in text
     del old["plot"]
     with pytest.raises(ConfigError, match="config key 'plot' is missing"):
         validate(old, schema)

@@ -43,8 +43,8 @@ def test_outputs_exist_and_are_sane(small_run):
     n_methods = 1 + len(cfg["fig1"]["m_values"])
     assert len(summary) == n_methods * len(cfg["fig1"]["sigma_r"]) * len(cfg["a_values"])
     assert (summary["n_iterations"] == cfg["fig1"]["iterations"]).all()
-    ols = summary[(summary["method"] == "OLS") & (summary["sigma_r"] == 1.0)].set_index("a")
-    cr = summary[(summary["method"] == "CR(4)") & (summary["sigma_r"] == 1.0)].set_index("a")
+    ols = summary[(summary["estimator"] == "OLS") & (summary["sigma_r"] == 1.0)].set_index("a")
+    cr = summary[(summary["estimator"] == "CR(4)") & (summary["sigma_r"] == 1.0)].set_index("a")
     # Eq. (17): OLS shrinks a towards 0 under measurement noise; CR does not
     assert ols.loc[0.8, "mean_error"] < -0.1 and ols.loc[-0.8, "mean_error"] > 0.1
     assert abs(cr.loc[0.8, "mean_error"]) < abs(ols.loc[0.8, "mean_error"]) / 3
@@ -88,7 +88,7 @@ def test_dip_outputs_exist_and_are_sane(small_run):
         assert (dip_dir / "figures" / f"{fig}.png").read_bytes().startswith(b"\x89PNG")
     summary = pd.read_csv(dip_dir / "tables" / "summary.csv")
     assert set(summary["case"]) == {"case1", "case2"}
-    assert set(summary["method"]) == {"OLS", "CR(5)", "YW-AIC"}
+    assert set(summary["estimator"]) == {"OLS", "CR(5)", "YW-AIC"}
     errors = pd.read_csv(dip_dir / "tables" / "errors_case1.csv")
     assert len(errors) == 2 * 2 * 2 * 3  # sigma_e x sigma_v x iterations x methods
     assert (errors["e_A"] > 0).all()
@@ -157,7 +157,7 @@ def test_identification_outputs_exist_and_are_sane(small_run):
     # white torque noise, no sensor noise: model 2's OLS finds K + Kp (consistent)
     best = summary[
         (summary["design"] == "white")
-        & (summary["method"] == 2)
+        & (summary["model"] == 2)
         & (summary["estimator"] == "OLS")
         & (summary["quantity"] == "k_plus_kp")
         & (summary["laser_sd_m"] == 0)

@@ -147,8 +147,8 @@ Identification (:mod:`quietstance.identification`)
    identification.regressors.delay_steps             -- tau fs as whole samples
    identification.regressors.delayed_pid_columns     -- model 2's regressor columns
    identification.gram.ControllerFit                 -- model 2 estimate (defined here)
-   identification.gram.FitSetup                      -- methods, first sample, lags
-   identification.gram.fit_setup                     -- check a fit's method and lags
+   identification.gram.FitSetup                      -- estimators, first sample, lags
+   identification.gram.fit_setup                     -- check a fit's estimators and lags
    identification.gram.gram_of_parts                 -- the Gram matrix over trials
    identification.gram.fit_from_gram                 -- OLS and IV from it, any weights
    identification.gram.solve_normal                  -- normal equations and residual
@@ -314,6 +314,7 @@ The workflow's configuration (:mod:`quietstance.studies.config`)
    studies.config.schema_errors         -- schema violations by key
    studies.config.plain                 -- params as sorted builtins
    studies.config.ConfigError           -- names the key
+   studies.config.moved_keys            -- old keys of a config, and their new names
    studies.config_checks.input_folders  -- the user's data folders
 """
 

@@ -101,3 +101,19 @@ def same_length(**arrays: Any) -> int:
     if len(set(lengths.values())) > 1:
         raise ValueError(f"arguments of different lengths: {lengths}")
     return next(iter(lengths.values()), 1)
+
+
+def choices(name: str, values: Any, allowed: tuple[str, ...]) -> tuple[str, ...]:
+    """Return ``values``, distinct names each in ``allowed`` (at least one), as a tuple.
+
+    A bare string is refused: it would iterate as characters.
+    """
+    if isinstance(values, str):
+        raise TypeError(f"{name} must be a sequence of names, e.g. ({values!r},); got {values!r}")
+    out = tuple(values)
+    if not out or len(set(out)) != len(out) or any(v not in allowed for v in out):
+        raise ValueError(
+            f"{name} must be distinct names among {', '.join(map(repr, allowed))}, at least "
+            f"one; got {values!r}"
+        )
+    return out

@@ -216,8 +216,8 @@ identification:
     laser_d: [0.0, 1.0e-5]
     cop_ap: [0.0, 5.0e-5]
   default_sensors: {laser_d: 1.0e-5, cop_ap: 5.0e-5}
-  method1: {m: 5, first_lag: 2}
-  method2:
+  model1: {m: 5, first_lag: 2}
+  model2:
     inv_omega_n_grid: {min: 0.08, max: 0.12, n: 3}
     torque_lags: [1, 2, 3, 5]
     discard_s: 1.0

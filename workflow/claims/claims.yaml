@@ -9,49 +9,49 @@
   where: Fig. 1
   statement: OLS bias is zero at a = 0 (max |mean error| over sigma_r)
   paper_value: 0.0
-  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {method: OLS, a: 0.0}, column: mean_error, reduce: max_abs}
+  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {estimator: OLS, a: 0.0}, column: mean_error, reduce: max_abs}
   criterion: {tolerance: 0.01}
 - id: lee_ols_bias_grows_with_sigma_r
   paper: Lee et al.
   where: Fig. 1, Eq. (17)
   statement: OLS bias (max |mean error| over a) grows with sigma_r
   paper_value: true
-  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {method: OLS}, column: mean_error, reduce: monotonic, by: sigma_r, within: max_abs, direction: increasing}
+  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {estimator: OLS}, column: mean_error, reduce: monotonic, by: sigma_r, within: max_abs, direction: increasing}
   criterion: {equals: true}
 - id: lee_ols_large_bias
   paper: Lee et al.
   where: Fig. 1
   statement: OLS bias is large at large |a| (max |mean error| at sigma_r = 1, |a| >= 0.5)
   paper_value: "> 0.1"
-  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {method: OLS, sigma_r: 1.0, a: {abs_min: 0.5}}, column: mean_error, reduce: max_abs}
+  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {estimator: OLS, sigma_r: 1.0, a: {abs_min: 0.5}}, column: mean_error, reduce: max_abs}
   criterion: {above: 0.1}
 - id: lee_ols_small_variance
   paper: Lee et al.
   where: Fig. 1
   statement: OLS has a small variance (max SD of the error over a and sigma_r)
   paper_value: "< 0.02"
-  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {method: OLS}, column: sd_error, reduce: max}
+  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {estimator: OLS}, column: sd_error, reduce: max}
   criterion: {below: 0.02}
 - id: lee_cr1_unbiased_large_a
   paper: Lee et al.
   where: Fig. 1, Eq. (18)
   statement: CR(1) is unbiased for large |a| (max |mean error| for |a| >= 0.5)
   paper_value: 0.0
-  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {method: CR(1), a: {abs_min: 0.5}}, column: mean_error, reduce: max_abs}
+  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {estimator: CR(1), a: {abs_min: 0.5}}, column: mean_error, reduce: max_abs}
   criterion: {tolerance: 0.02}
 - id: lee_cr1_imprecise_near_0
   paper: Lee et al.
   where: Fig. 1
   statement: CR(1) is imprecise near a = 0 (min SD of the error at a = 0 over sigma_r)
   paper_value: "> 1"
-  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {method: CR(1), a: 0.0}, column: sd_error, reduce: min}
+  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {estimator: CR(1), a: 0.0}, column: sd_error, reduce: min}
   criterion: {above: 1.0}
 - id: lee_cr10_accurate_every_a
   paper: Lee et al.
   where: Fig. 1
   statement: CR(10) is accurate at every a (max |mean error| over a and sigma_r)
   paper_value: 0.0
-  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {method: CR(10)}, column: mean_error, reduce: max_abs}
+  ours: {table: results/lee2021/scalar/tables/fig1_error_summary.csv, select: {estimator: CR(10)}, column: mean_error, reduce: max_abs}
   criterion: {tolerance: 0.1}
 - id: lee_fig2_mean_falls_with_m
   paper: Lee et al.
@@ -89,7 +89,7 @@
   where: Fig. 4 (Case 1)
   statement: "mean e_A,OLS (%) at sigma_e = sigma_eta = 0.01, sigma_v = 0.001"
   paper_value: 284.5
-  ours: {table: results/lee2021/dip/tables/cell_means.csv, select: {case: case1, method: OLS, error: e_A, sigma_e: 0.01, sigma_v: 0.001}, column: mean_value_pct}
+  ours: {table: results/lee2021/dip/tables/cell_means.csv, select: {case: case1, estimator: OLS, error: e_A, sigma_e: 0.01, sigma_v: 0.001}, column: mean_value_pct}
   criterion: {tolerance: 20}
   reason: "the paper's OLS error is larger at the smaller measurement noise, against its own remark that measurement noise degrades estimation; ours grows with sigma_v (see the next claim)"
 - id: lee_dip_case1_ols_ea_high_noise
@@ -97,49 +97,49 @@
   where: Fig. 4 (Case 1)
   statement: "mean e_A,OLS (%) at sigma_e = sigma_eta = 0.01, sigma_v = 0.005"
   paper_value: 86.9
-  ours: {table: results/lee2021/dip/tables/cell_means.csv, select: {case: case1, method: OLS, error: e_A, sigma_e: 0.01, sigma_v: 0.005}, column: mean_value_pct}
+  ours: {table: results/lee2021/dip/tables/cell_means.csv, select: {case: case1, estimator: OLS, error: e_A, sigma_e: 0.01, sigma_v: 0.005}, column: mean_value_pct}
   criterion: {tolerance: 10}
 - id: lee_dip_case1_ols_ek_max
   paper: Lee et al.
   where: Fig. 4 (Case 1)
   statement: "largest mean e_K,OLS (%) over the noise grid (about 150 %)"
   paper_value: 150
-  ours: {table: results/lee2021/dip/tables/cell_means.csv, select: {case: case1, method: OLS, error: e_K}, column: mean_value_pct, reduce: max}
+  ours: {table: results/lee2021/dip/tables/cell_means.csv, select: {case: case1, estimator: OLS, error: e_K}, column: mean_value_pct, reduce: max}
   criterion: {tolerance: 25}
 - id: lee_dip_case1_cr_ea
   paper: Lee et al.
   where: Fig. 4 (Case 1)
   statement: "CR: mean e_A (%) over all conditions (about 10 %)"
   paper_value: 10
-  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case1, method: CR(10), error: e_A}, column: mean_value_pct}
+  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case1, estimator: CR(10), error: e_A}, column: mean_value_pct}
   criterion: {tolerance: 3}
 - id: lee_dip_case1_cr_ea_sd
   paper: Lee et al.
   where: Fig. 4 (Case 1)
   statement: "CR: SD of e_A (%) over all conditions (about 9 %)"
   paper_value: 9
-  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case1, method: CR(10), error: e_A}, column: sd_value_pct}
+  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case1, estimator: CR(10), error: e_A}, column: sd_value_pct}
   criterion: {tolerance: 3}
 - id: lee_dip_case1_cr_ek
   paper: Lee et al.
   where: Fig. 4 (Case 1)
   statement: "CR: mean e_K (%) over all conditions (about 11 %)"
   paper_value: 11
-  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case1, method: CR(10), error: e_K}, column: mean_value_pct}
+  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case1, estimator: CR(10), error: e_K}, column: mean_value_pct}
   criterion: {tolerance: 3}
 - id: lee_dip_case1_cr_ek_sd
   paper: Lee et al.
   where: Fig. 4 (Case 1)
   statement: "CR: SD of e_K (%) over all conditions (about 10 %)"
   paper_value: 10
-  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case1, method: CR(10), error: e_K}, column: sd_value_pct}
+  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case1, estimator: CR(10), error: e_K}, column: sd_value_pct}
   criterion: {tolerance: 3}
 - id: lee_dip_case2_ols_ek_max
   paper: Lee et al.
   where: Fig. 5 (Case 2)
   statement: "largest mean e_K,OLS (%) over the noise grid (above 400 %)"
   paper_value: "> 400"
-  ours: {table: results/lee2021/dip/tables/cell_means.csv, select: {case: case2, method: OLS, error: e_K}, column: mean_value_pct, reduce: max}
+  ours: {table: results/lee2021/dip/tables/cell_means.csv, select: {case: case2, estimator: OLS, error: e_K}, column: mean_value_pct, reduce: max}
   criterion: {above: 400}
   reason: "ours peaks at the same corner (smallest sigma_e, largest sigma_v) but lower; the paper's value depends on its ten noise draws and its exact grid, which it does not list"
 - id: lee_dip_case2_cr_ea
@@ -147,28 +147,28 @@
   where: Fig. 5 (Case 2)
   statement: "CR: mean e_A (%) over all conditions (about 10 %)"
   paper_value: 10
-  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case2, method: CR(10), error: e_A}, column: mean_value_pct}
+  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case2, estimator: CR(10), error: e_A}, column: mean_value_pct}
   criterion: {tolerance: 3}
 - id: lee_dip_case2_cr_ea_sd
   paper: Lee et al.
   where: Fig. 5 (Case 2)
   statement: "CR: SD of e_A (%) over all conditions (about 7 %)"
   paper_value: 7
-  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case2, method: CR(10), error: e_A}, column: sd_value_pct}
+  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case2, estimator: CR(10), error: e_A}, column: sd_value_pct}
   criterion: {tolerance: 3}
 - id: lee_dip_case2_cr_ek
   paper: Lee et al.
   where: Fig. 5 (Case 2)
   statement: "CR: mean e_K (%) over all conditions (about 9 %)"
   paper_value: 9
-  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case2, method: CR(10), error: e_K}, column: mean_value_pct}
+  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case2, estimator: CR(10), error: e_K}, column: mean_value_pct}
   criterion: {tolerance: 3}
 - id: lee_dip_case2_cr_ek_sd
   paper: Lee et al.
   where: Fig. 5 (Case 2)
   statement: "CR: SD of e_K (%) over all conditions (about 6 %)"
   paper_value: 6
-  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case2, method: CR(10), error: e_K}, column: sd_value_pct}
+  ours: {table: results/lee2021/dip/tables/summary.csv, select: {case: case2, estimator: CR(10), error: e_K}, column: sd_value_pct}
   criterion: {tolerance: 3}
 
 # ------------------------------------------------------------ Masani et al., simulation

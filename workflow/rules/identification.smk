@@ -17,8 +17,8 @@ IDENTIFY_KEYS = (
     "white_sd_n3",
     "sensors",
     "default_sensors",
-    "method1",
-    "method2",
+    "model1",
+    "model2",
     "identifiable_se",
 )
 
@@ -240,7 +240,7 @@ rule identification_realdata_identify:
         ),
         min_duration_s=float(HBEDB["analysis"]["min_duration_s"]),
         plausibility=plain(HBEDB["plausibility"]),
-        study=plain({k: IDENT[k] for k in ("method1", "method2")}),
+        study=plain({k: IDENT[k] for k in ("model1", "model2")}),
         tau=float(config["loop"]["tau"]),
     script:
         "../scripts/identification_realdata_identify.py"

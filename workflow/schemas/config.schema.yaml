@@ -929,7 +929,7 @@ properties:
       noise.
     type: object
     additionalProperties: false
-    required: [seed, fs, n_trials, durations, transient, designs, white_sd_n3, sensors, default_sensors, method1, method2, identifiable_se, variant, min_group_size, references, chunks]
+    required: [seed, fs, n_trials, durations, transient, designs, white_sd_n3, sensors, default_sensors, model1, model2, identifiable_se, variant, min_group_size, references, chunks]
     properties:
       seed: {description: "Root seed of the simulations and the sensor noise; not from the paper.", type: integer, minimum: 0, default: 20210301}
       fs:
@@ -993,8 +993,8 @@ properties:
           laser_d: {description: "Laser noise SD (m); not from the paper; at most 0.01 m.", type: number, minimum: 0, maximum: 0.01, default: 1.0e-5}
           cop_ap: {description: "COP noise SD (m); not from the paper; at most 0.01 m.", type: number, minimum: 0, maximum: 0.01, default: 5.0e-5}
         default: {laser_d: 1.0e-5, cop_ap: 5.0e-5}
-      method1:
-        description: Model 1's CR(m) (Lee et al., Eq. 9).
+      model1:
+        description: "Model 1, Lee et al.'s delay-free fit (quietstance.identification.delay_free): its CR(m) estimator (Lee et al., Eq. 9); formerly identification.method1."
         type: object
         additionalProperties: false
         required: [m, first_lag]
@@ -1010,8 +1010,8 @@ properties:
             minimum: 1
             maximum: 10
             default: 2
-      method2:
-        description: Model 2's estimation; not from the paper.
+      model2:
+        description: "Model 2, Masani et al.'s delayed PID with the NMS filter (quietstance.identification.controller): its OLS and IV estimation; not from the paper; formerly identification.method2."
         type: object
         additionalProperties: false
         required: [inv_omega_n_grid, torque_lags, discard_s]

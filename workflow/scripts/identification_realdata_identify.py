@@ -18,13 +18,13 @@ db = open_hbedb(
     group_column=p.selection["group_column"],
 )
 log.info(db.summary())
-grid = p.study["method2"]["inv_omega_n_grid"]
+grid = p.study["model2"]["inv_omega_n_grid"]
 table = identify_hbedb(
     db,
     tau=p.tau,
     inv_omega_n_grid=np.round(np.linspace(grid["min"], grid["max"], grid["n"]), 6),
-    method1=p.study["method1"],
-    method2=p.study["method2"],
+    model1=p.study["model1"],
+    model2=p.study["model2"],
     com_estimator=p.selection["com_estimator"],
     min_duration=p.min_duration_s,
     plausibility=Plausibility(**p.plausibility),

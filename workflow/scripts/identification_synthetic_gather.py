@@ -12,7 +12,7 @@ keys = [
     "duration_s",
     "laser_sd_m",
     "cop_sd_m",
-    "method",
+    "model",
     "estimator",
     "quantity",
 ]

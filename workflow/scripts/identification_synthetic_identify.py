@@ -19,7 +19,7 @@ loop = LoopSettings(**p.loop).constants()  # g, b, tau, derivative_n
 item, chunks = (int(x) for x in snakemake.wildcards.scatteritem.split("-of-"))
 default = pd.read_csv(snakemake.input.default, dtype={"id": str})
 variant = pd.read_csv(snakemake.input.variant, dtype={"id": str})
-grid = s["method2"]["inv_omega_n_grid"]
+grid = s["model2"]["inv_omega_n_grid"]
 common = {
     "n_trials": int(s["n_trials"]),
     "transient": float(s["transient"]),
@@ -28,8 +28,8 @@ common = {
     "noise_taus": p.noise_taus,
     "white_sd_n3": float(s["white_sd_n3"]),
     "inv_omega_n_grid": np.round(np.linspace(grid["min"], grid["max"], grid["n"]), 6),
-    "method1": s["method1"],
-    "method2": s["method2"],
+    "model1": s["model1"],
+    "model2": s["model2"],
     "seed": int(s["seed"]),
     "default_sensors": s["default_sensors"],
     "designs": s["designs"],
@@ -86,7 +86,7 @@ columns = [
     "duration_s",
     "laser_sd_m",
     "cop_sd_m",
-    "method",
+    "model",
     "estimator",
     "quantity",
     "estimate",

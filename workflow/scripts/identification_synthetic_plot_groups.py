@@ -1,4 +1,4 @@
-"""Identification: the group difference each method finds, beside the true one."""
+"""Identification: the group difference each model and estimator finds, beside the true one."""
 
 import pandas as pd
 

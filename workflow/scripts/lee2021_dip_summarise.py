@@ -1,4 +1,4 @@
-"""Lee et al. Figs. 4-5: mean and SD of e_A and e_K per method and case, and per cell."""
+"""Lee et al. Figs. 4-5: mean and SD of e_A and e_K per estimator and case, and per cell."""
 
 import pandas as pd
 
@@ -10,4 +10,6 @@ errors = pd.concat([pd.read_csv(f) for f in snakemake.input.errors], ignore_inde
 tables = summary_tables(errors)
 write_table(tables["summary"], snakemake.output.summary)
 write_table(tables["cells"], snakemake.output.cells)
-log.info("\n%s", tables["summary"][["case", "method", "error", "mean_value_pct", "sd_value_pct"]])
+log.info(
+    "\n%s", tables["summary"][["case", "estimator", "error", "mean_value_pct", "sd_value_pct"]]
+)

@@ -1,4 +1,4 @@
-"""Lee et al. Fig. 1: mean and SD of the estimate error per method, sigma_r and a."""
+"""Lee et al. Fig. 1: mean and SD of the estimate error per estimator, sigma_r and a."""
 
 import pandas as pd
 

@@ -142,11 +142,11 @@ def fit_delayed_pid(
     tau: float,
     inv_omega_n: float,
     *,
-    method: str = "ols",
+    estimator: str = "ols",
     discard_s: float = 1.0,
     theta_lags: Sequence[int] | None = None,
     torque_lags: Sequence[int] = (1, 2, 3, 5, 8, 13),
-) -> ControllerFit | dict[str, ControllerFit]:
+) -> ControllerFit:
     """Estimate model 2 (module doc) from trials of lean and torque, by OLS or IV.
 
     Parameters
@@ -159,9 +159,11 @@ def fit_delayed_pid(
         Neural delay (s); ``tau * fs`` a whole number.
     inv_omega_n : float
         1/wn of the NMS filter (s).
-    method : {"ols", "iv", "both"}, default "ols"
-        Ordinary least squares, two-stage least squares on the lagged instruments, or
-        both from one pass over the data.
+    estimator : {"ols", "iv"}, default "ols"
+        Ordinary least squares, or two-stage least squares on the lagged instruments
+        (IV). For both from one pass over the data, use
+        :func:`~quietstance.identification.grid_fits.fit_delayed_pid_grid` with one
+        cell of unit weights.
     discard_s : float, default 1
         Start of each trial left out (s), beyond the delay and the longest lag.
     theta_lags : sequence of int, optional
@@ -171,15 +173,14 @@ def fit_delayed_pid(
 
     Returns
     -------
-    ControllerFit or dict of str to ControllerFit
-        The gains, their covariance and the residual SD; with "both", a dict keyed
-        "ols" and "iv".
+    ControllerFit
+        The gains, their covariance and the residual SD.
 
     Raises
     ------
     ValueError
-        If the trials are too short, lengths differ, an instrument lag is outside its
-        range, or the design is singular (no sway).
+        If the estimator is unknown, the trials are too short, lengths differ, an
+        instrument lag is outside its range, or the design is singular (no sway).
 
     Examples
     --------
@@ -191,8 +192,8 @@ def fit_delayed_pid(
     >>> [round(fit.gains[g]) for g in ("k", "kp", "kd")]
     [600, 100, 200]
     """
-    methods, start, lags_th, lags_tq = fit_setup(
-        method, fs, tau, discard_s, theta_lags, torque_lags
+    estimators, start, lags_th, lags_tq = fit_setup(
+        (estimator,), fs, tau, discard_s, theta_lags, torque_lags
     )
     if len(thetas) != len(torques) or not thetas:
         raise ValueError("give one torque series per lean series, at least one trial")
@@ -204,10 +205,10 @@ def fit_delayed_pid(
         tau,
         inv_omega_n,
         start,
-        (lags_th, lags_tq) if "iv" in methods else None,
+        (lags_th, lags_tq) if "iv" in estimators else None,
     )
     one = (np.ones(1), np.ones(1))
     fits = fit_from_gram(
-        gram, one, (len(lags_th), len(lags_tq)), n_used, len(thetas), methods, inv_omega_n
+        gram, one, (len(lags_th), len(lags_tq)), n_used, len(thetas), estimators, inv_omega_n
     )
-    return fits if method == "both" else fits[method]
+    return fits[estimator]

@@ -84,7 +84,7 @@ def fit_delay_free(
     mgh: float,
     inertia: float,
     *,
-    method: str = "cr",
+    estimator: str = "cr",
     m: int = 10,
     first_lag: int = 2,
     discard_s: float = 1.0,
@@ -103,7 +103,7 @@ def fit_delay_free(
         Sampling rate (Hz).
     mgh, inertia : float
         The pendulum's m g h (N m/rad) and I (kg m^2), from anthropometry.
-    method : {"cr", "ols"}, default "cr"
+    estimator : {"cr", "ols"}, default "cr"
         The estimator of A.
     m : int, default 10
         CR's number of lag pairs.
@@ -129,14 +129,14 @@ def fit_delay_free(
     >>> [round(v, -2) for v in fit_delay_free([theta], 100.0, 500.0, 60.0)]
     [700.0, 200.0]
     """
-    if method not in ("cr", "ols"):
-        raise ValueError(f"method must be 'cr' or 'ols'; got {method!r}")
+    if estimator not in ("cr", "ols"):
+        raise ValueError(f"estimator must be 'cr' or 'ols'; got {estimator!r}")
     start = int(round(real("discard_s", discard_s, minimum=0) * fs)) + 1
     lengths = {np.asarray(t).size for t in thetas}
     if len(lengths) != 1:
         raise ValueError(f"model 1 needs trials of one length; got lengths {sorted(lengths)}")
     z_arr = np.stack([_states(np.asarray(t, dtype=float)[None], fs, start) for t in thetas])
-    if method == "ols":
+    if estimator == "ols":
         a_d = ols_estimate(z_arr)
     else:
         m = integer("m", m, minimum=1)

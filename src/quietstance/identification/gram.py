@@ -22,7 +22,7 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import NDArray
 
-from .._checks import integer, real
+from .._checks import choices, integer, real
 from .regressors import GAINS, delay_steps, delayed_pid_columns
 
 __all__ = [
@@ -79,7 +79,7 @@ class FitSetup(NamedTuple):
 
     Attributes
     ----------
-    methods : tuple of str
+    estimators : tuple of str
         The estimators, "ols" and/or "iv".
     start : int
         The first sample used (after the discarded start, the delay and the lags).
@@ -92,14 +92,14 @@ class FitSetup(NamedTuple):
     110
     """
 
-    methods: tuple[str, ...]
+    estimators: tuple[str, ...]
     start: int
     theta_lags: list[int]
     torque_lags: list[int]
 
 
 def fit_setup(
-    method: str,
+    estimators: Sequence[str],
     fs: float,
     tau: float,
     discard_s: float,
@@ -110,8 +110,8 @@ def fit_setup(
 
     Parameters
     ----------
-    method : {"ols", "iv", "both"}
-        The estimator(s).
+    estimators : sequence of {"ols", "iv"}
+        The estimators, one or both.
     fs : float
         Sampling rate (Hz).
     tau : float
@@ -126,23 +126,21 @@ def fit_setup(
     Returns
     -------
     FitSetup
-        The methods, the first sample used and the lags.
+        The estimators, the first sample used and the lags.
 
     Raises
     ------
     ValueError
-        If the method is unknown, tau fs is not a whole number, a lag is out of range,
+        If an estimator is unknown, tau fs is not a whole number, a lag is out of range,
         or IV has fewer instruments than gains.
 
     Examples
     --------
-    >>> s = fit_setup("iv", 100.0, 0.08, 1.0, None, (1, 2))
+    >>> s = fit_setup(("iv",), 100.0, 0.08, 1.0, None, (1, 2))
     >>> s.start, s.theta_lags, s.torque_lags  # 100 discarded + 8 delay + 3
     (111, [3, 4, 5, 6, 7, 8], [1, 2])
     """
-    methods = ("ols", "iv") if method == "both" else (method,)
-    if any(m not in ("ols", "iv") for m in methods):
-        raise ValueError(f"method must be 'ols', 'iv' or 'both'; got {method!r}")
+    estimators = choices("estimators", estimators, ("ols", "iv"))
     n_delay = delay_steps(tau, fs)
     lags_th = [
         integer("theta lag", lag, minimum=3)
@@ -158,12 +156,12 @@ def fit_setup(
         int(round(real("discard_s", discard_s, minimum=0) * fs)) + n_delay + 3
     )  # the delayed second-order rate
     start = max(start, max([*lags_th, *lags_tq, 0]) + 1)
-    if "iv" in methods and len(lags_th) + len(lags_tq) < len(GAINS):
+    if "iv" in estimators and len(lags_th) + len(lags_tq) < len(GAINS):
         raise ValueError(
             f"the instrumental estimator needs at least {len(GAINS)} instruments for the "
             f"{len(GAINS)} gains; got {len(lags_th)} lean lags and {len(lags_tq)} torque lags"
         )
-    return FitSetup(methods, start, lags_th, lags_tq)
+    return FitSetup(estimators, start, lags_th, lags_tq)
 
 
 def _fill_lagged(dst: FloatArray, x: FloatArray, lag: int) -> None:
@@ -262,7 +260,7 @@ def fit_from_gram(
     n_lags: tuple[int, int],
     n_used: int,
     n_trials: int,
-    methods: tuple[str, ...],
+    estimators: tuple[str, ...],
     inv_omega_n: float,
 ) -> dict[str, ControllerFit]:
     """Solve OLS and/or IV from the Gram matrix of parts, for one cell's weights.
@@ -281,7 +279,7 @@ def fit_from_gram(
         Numbers of lean and torque instrument lags in ``gram`` (0, 0 without).
     n_used, n_trials : int
         Samples and trials summed over (for the residual's degrees of freedom).
-    methods : tuple of str
+    estimators : tuple of str
         "ols" and/or "iv".
     inv_omega_n : float
         The regressors' 1/wn (s), recorded in each fit.
@@ -289,7 +287,7 @@ def fit_from_gram(
     Returns
     -------
     dict of str to ControllerFit
-        One fit per method.
+        One fit per estimator, keyed by its name.
 
     Raises
     ------
@@ -316,7 +314,7 @@ def fit_from_gram(
     sy[k * p : k * p + q] = b
     xtx, xty, yty = sx.T @ gram @ sx, sx.T @ gram @ sy, float(sy @ gram @ sy)
     fits = {}
-    for m in methods:
+    for m in estimators:
         if m == "ols":
             normal, rhs = xtx, xty
         else:

@@ -23,7 +23,7 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._checks import integer, real
+from .._checks import choices, integer, real
 from .delay_free import _states, delay_free_gains
 from .gram import (
     ControllerFit,
@@ -60,11 +60,11 @@ def fit_delayed_pid_grid(
     tau: float,
     inv_omega_n: float,
     *,
-    method: str = "ols",
+    estimators: Sequence[str] = ("ols",),
     discard_s: float = 1.0,
     theta_lags: Sequence[int] | None = None,
     torque_lags: Sequence[int] = (1, 2, 3, 5, 8, 13),
-) -> list[ControllerFit] | list[dict[str, ControllerFit]]:
+) -> list[dict[str, ControllerFit]]:
     """Fit model 2 in every cell of a grid whose signals are weighted sums of parts.
 
     In cell c, trial i's lean and torque are theta_i = sum_p a_cp theta_ip and
@@ -81,13 +81,16 @@ def fit_delayed_pid_grid(
         every trial has the same numbers of parts.
     weights : sequence of (array_like, array_like)
         Per cell: the lean weights a (one per lean part) and torque weights b.
-    fs, tau, inv_omega_n, method, discard_s, theta_lags, torque_lags
+    fs, tau, inv_omega_n, discard_s, theta_lags, torque_lags
         As :func:`fit_delayed_pid`.
+    estimators : sequence of {"ols", "iv"}, default ("ols",)
+        The estimators, each fitted from the same pass over the data.
 
     Returns
     -------
-    list of ControllerFit, or of dict of str to ControllerFit
-        One per cell, in the order of ``weights``; as :func:`fit_delayed_pid` returns.
+    list of dict of str to ControllerFit
+        One per cell, in the order of ``weights``: each estimator's fit, keyed by its
+        name ("ols", "iv"), as :func:`fit_delayed_pid` returns it.
 
     Raises
     ------
@@ -104,21 +107,21 @@ def fit_delayed_pid_grid(
     >>> noise = rng.standard_normal(6000)
     >>> cells = [([1.0, sd], [1.0]) for sd in (0.0, 3e-4)]  # no noise; 0.3 mrad
     >>> fits = fit_delayed_pid_grid([[theta, noise]], [[torque]], cells, 100.0, 0.08, 0.1,
-    ...                             method="both")
+    ...                             estimators=("ols", "iv"))
     >>> [(round(f["ols"].gains["k"]), round(f["iv"].gains["k"])) for f in fits]
     [(600, 600), (462, 581)]
     >>> noisy = fit_delayed_pid([theta + 3e-4 * noise], [torque], 100.0, 0.08, 0.1)
     >>> bool(np.isclose(noisy.gains["k"], fits[1]["ols"].gains["k"], rtol=1e-9))
     True
     """
-    methods, start, lags_th, lags_tq = fit_setup(
-        method, fs, tau, discard_s, theta_lags, torque_lags
+    estimators, start, lags_th, lags_tq = fit_setup(
+        estimators, fs, tau, discard_s, theta_lags, torque_lags
     )
     if len(theta_parts) != len(torque_parts) or not theta_parts:
         raise ValueError("give one set of torque parts per set of lean parts, at least one trial")
     th = [np.atleast_2d(np.asarray(x, dtype=float)) for x in theta_parts]
     tq = [np.atleast_2d(np.asarray(x, dtype=float)) for x in torque_parts]
-    lags = (lags_th, lags_tq) if "iv" in methods else None
+    lags = (lags_th, lags_tq) if "iv" in estimators else None
     gram, n_used, (p, q) = gram_of_parts(th, tq, fs, tau, inv_omega_n, start, lags)
     cells = []
     lean = _weights([a for a, _ in weights], p, "lean")
@@ -130,10 +133,10 @@ def fit_delayed_pid_grid(
             (len(lags_th), len(lags_tq)),
             n_used,
             len(th),
-            methods,
+            estimators,
             inv_omega_n,
         )
-        cells.append(fits if method == "both" else fits[method])
+        cells.append(fits)
     return cells
 
 
@@ -144,11 +147,11 @@ def fit_delay_free_grid(
     mgh: float,
     inertia: float,
     *,
-    method: str = "cr",
+    estimators: Sequence[str] = ("cr",),
     m: int = 10,
     first_lag: int = 2,
     discard_s: float = 1.0,
-) -> list[tuple[float, float]] | list[dict[str, tuple[float, float]]]:
+) -> list[dict[str, tuple[float, float]]]:
     """Fit model 1 in every cell of a grid whose lean is a weighted sum of parts.
 
     In cell c, trial i's lean is theta_i = sum_p a_cp theta_ip. The state
@@ -165,19 +168,20 @@ def fit_delay_free_grid(
         Per cell: one weight per part.
     fs, mgh, inertia, m, first_lag, discard_s
         As :func:`quietstance.identification.delay_free.fit_delay_free`.
-    method : {"cr", "ols", "both"}, default "cr"
-        The estimator of A; "both" gives a dict keyed "cr" and "ols" per cell.
+    estimators : sequence of {"cr", "ols"}, default ("cr",)
+        The estimators of A, each fitted from the same pass over the data.
 
     Returns
     -------
-    list of (float, float), or of dict of str to (float, float)
-        Per cell: (K_eff (N m/rad), B_eff (N m s/rad)).
+    list of dict of str to (float, float)
+        Per cell, in the order of ``weights``: each estimator's (K_eff (N m/rad),
+        B_eff (N m s/rad)), keyed by its name ("cr", "ols").
 
     Raises
     ------
     ValueError
-        If the trials differ in length or number of parts, a cell's weights do not
-        match the parts, or OLS's lag-0 sum is singular.
+        If an estimator is unknown, the trials differ in length or number of parts, a
+        cell's weights do not match the parts, or OLS's lag-0 sum is singular.
 
     Examples
     --------
@@ -190,16 +194,14 @@ def fit_delay_free_grid(
     ...     x[k] = a @ x[k - 1] + [0.0, rng.normal(0, 1e-3)]
     >>> noise = rng.standard_normal(len(x))
     >>> cells = fit_delay_free_grid([[x[:, 0], noise]], [[1.0, 0.0], [1.0, 1e-5]], 100.0,
-    ...                             500.0, 60.0, method="both")
+    ...                             500.0, 60.0, estimators=("cr", "ols"))
     >>> [round(c["ols"][1]) for c in cells]  # sensor noise inflates OLS's damping
     [196, 1242]
-    >>> ols = fit_delay_free([x[:, 0] + 1e-5 * noise], 100.0, 500.0, 60.0, method="ols")
+    >>> ols = fit_delay_free([x[:, 0] + 1e-5 * noise], 100.0, 500.0, 60.0, estimator="ols")
     >>> bool(np.allclose(ols, cells[1]["ols"], rtol=1e-9))
     True
     """
-    methods = ("cr", "ols") if method == "both" else (method,)
-    if any(x not in ("cr", "ols") for x in methods):
-        raise ValueError(f"method must be 'cr', 'ols' or 'both'; got {method!r}")
+    estimators = choices("estimators", estimators, ("cr", "ols"))
     start = int(round(real("discard_s", discard_s, minimum=0) * fs)) + 1
     parts = [np.atleast_2d(np.asarray(t, dtype=float)) for t in theta_parts]
     shapes = {t.shape for t in parts}
@@ -209,10 +211,10 @@ def fit_delay_free_grid(
     n_parts = len(parts[0])
     cells = _weights(weights, n_parts, "lean")
     r = s0 = s1 = None
-    if "cr" in methods:
+    if "cr" in estimators:
         m = integer("m", m, minimum=1)
         r = autocorrelation(z_arr, m + first_lag)
-    if "ols" in methods:
+    if "ols" in estimators:
         lead, lagged = z_arr[:, 1:], z_arr[:, :-1]
         s1 = (np.swapaxes(lead, -1, -2) @ lagged).sum(axis=0)
         s0 = (np.swapaxes(lagged, -1, -2) @ lagged).sum(axis=0)
@@ -229,7 +231,7 @@ def fit_delay_free_grid(
             except np.linalg.LinAlgError:
                 raise ValueError("OLS: the lean's lag-0 sum is singular (no sway)") from None
             fits["ols"] = delay_free_gains(a_d, mgh, inertia, 1.0 / fs)
-        out.append(fits if method == "both" else fits[method])
+        out.append(fits)
     return out
 
 
@@ -273,7 +275,7 @@ def scan_inv_omega_n(
     candidates = [real("1/wn candidate", g, minimum=0, strict=True) for g in grid]
     if not candidates:
         raise ValueError("give at least one candidate 1/wn")
-    start = fit_setup("ols", fs, tau, discard_s, None, ()).start
+    start = fit_setup(("ols",), fs, tau, discard_s, None, ()).start
     if len(thetas) != len(torques) or not thetas:
         raise ValueError("give one torque series per lean series, at least one trial")
     # one Gram matrix of [theta, theta', the three delayed columns of each candidate, T]:

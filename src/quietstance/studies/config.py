@@ -17,6 +17,7 @@ from .config_checks import CHECKS
 
 __all__ = [
     "MOVED_KEYS",
+    "MOVE_REASONS",
     "ConfigError",
     "check_config",
     "moved_keys",
@@ -31,15 +32,33 @@ MOVED_KEYS: dict[str, str] = {
     "masani2014.simulation.tau": "loop.tau",
     "masani2014.simulation.derivative": "loop.derivative",
     "masani2014.simulation.screening": "loop.screening",
+    "identification.method1": "identification.model1",
+    "identification.method2": "identification.model2",
 }
-"""Keys that moved to a shared block (old key -> new key), named when an old config is used.
+"""Keys that moved or were renamed (old key -> new key), named when an old config is used.
 
-The loop's constants drive four studies (the Masani simulation and experiment, the
-real-data COM validation, the identification), so they live in one top-level ``loop``
-block; each study's ``plot.dpi`` became one top-level ``plot.dpi`` that a study's own
-``plot`` block may still override (so an old study ``plot.dpi`` is valid as an override
-and needs no move, but the top-level block must exist).
+Two kinds of change, each named with its reason (:data:`MOVE_REASONS`):
+
+- moved to a shared block: the loop's constants drive four studies (the Masani
+  simulation and experiment, the real-data COM validation, the identification), so they
+  live in one top-level ``loop`` block; each study's ``plot.dpi`` became one top-level
+  ``plot.dpi`` that a study's own ``plot`` block may still override (so an old study
+  ``plot.dpi`` is valid as an override and needs no move, but the top-level block must
+  exist);
+- renamed in place: the identification's ``method1`` and ``method2`` are its two models
+  (model 1, Lee et al.'s delay-free fit; model 2, Masani et al.'s delayed PID with the
+  NMS filter), and OLS, CR and IV are the estimators, so the blocks are ``model1`` and
+  ``model2``.
 """
+
+MOVE_REASONS: dict[str, str] = {
+    "loop.": "one block shared by every study of the loop",
+    "identification.model": (
+        "renamed: the identification's two models are model 1 (Lee et al.'s delay-free "
+        "fit) and model 2 (Masani et al.'s delayed PID)"
+    ),
+}
+"""Why a key of :data:`MOVED_KEYS` changed, by the start of its new key."""
 
 
 class ConfigError(ValueError):
@@ -143,7 +162,7 @@ def check_config(config: Mapping[str, Any], workdir: str | Path | None = None) -
 
 
 def moved_keys(config: Mapping[str, Any]) -> list[str]:
-    """Name every key of an old configuration that has moved, with its new place.
+    """Name every key of an old configuration that has moved or been renamed, and its new name.
 
     Parameters
     ----------
@@ -163,6 +182,11 @@ def moved_keys(config: Mapping[str, Any]) -> list[str]:
     >>> print(moved_keys(old)[0])
     config key 'masani2014.simulation.tau' has moved to 'loop.tau' (one block shared by
     every study of the loop): move it there
+    >>> old = {"loop": {}, "plot": {}, "identification": {"method1": {"m": 10}}}
+    >>> print(moved_keys(old)[0])
+    config key 'identification.method1' has moved to 'identification.model1' (renamed:
+    the identification's two models are model 1 (Lee et al.'s delay-free fit) and model 2
+    (Masani et al.'s delayed PID)): move it there
     """
     problems = []
     for old, new in MOVED_KEYS.items():
@@ -170,10 +194,8 @@ def moved_keys(config: Mapping[str, Any]) -> list[str]:
         for part in old.split("."):
             node = node.get(part, _MISSING) if isinstance(node, Mapping) else _MISSING
         if node is not _MISSING:
-            problems.append(
-                f"config key '{old}' has moved to '{new}' (one block shared by every "
-                "study of the loop): move it there"
-            )
+            why = next(r for start, r in MOVE_REASONS.items() if new.startswith(start))
+            problems.append(f"config key '{old}' has moved to '{new}' ({why}): move it there")
     if "plot" not in config and "masani2014" in config:  # a whole config of before
         problems.append(
             "config key 'plot' is missing: the figures' dpi is now one top-level block, "

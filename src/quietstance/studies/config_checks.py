@@ -245,11 +245,11 @@ def _identification(cfg: Mapping[str, Any], workdir: Path) -> Iterator[str]:
             f"config key '{where}.fs' is {ident['fs']} Hz: the delay "
             f"'loop.tau' ({tau} s) must be a whole number (>= 2) of samples"
         )
-    lags = ident["method2"]["torque_lags"]
+    lags = ident["model2"]["torque_lags"]
     n_instruments = max(int(round(steps)) - 2, 0) + len(lags)  # lean lags 3..tau fs
     if n_instruments < 5:
         yield (
-            f"config key '{where}.method2.torque_lags' ({lags}) and '{where}.fs' "
+            f"config key '{where}.model2.torque_lags' ({lags}) and '{where}.fs' "
             f"({ident['fs']} Hz) give model 2's instrumental estimator {n_instruments} "
             "instruments (the lean at lags 3..tau fs, the torque at these lags) for its 5 "
             "gains: give more torque lags or a higher rate"
@@ -269,16 +269,16 @@ def _identification(cfg: Mapping[str, Any], workdir: Path) -> Iterator[str]:
                 f"config key '{where}.variant.{group}' names no group of "
                 f"'masani2014.experiment.groups' ({', '.join(groups)})"
             )
-    grid = ident["method2"]["inv_omega_n_grid"]
+    grid = ident["model2"]["inv_omega_n_grid"]
     if grid["n"] > 1 and not grid["min"] < grid["max"]:
         yield (
-            f"config key '{where}.method2.inv_omega_n_grid' has min {grid['min']} and max "
+            f"config key '{where}.model2.inv_omega_n_grid' has min {grid['min']} and max "
             f"{grid['max']}: min must be below max"
         )
     need = (
-        ident["method2"]["discard_s"]
+        ident["model2"]["discard_s"]
         + tau
-        + (max(ident["method2"]["torque_lags"]) + ident["method1"]["m"] + 20) / ident["fs"]
+        + (max(ident["model2"]["torque_lags"]) + ident["model1"]["m"] + 20) / ident["fs"]
     )
     short = min(ident["durations"])
     if short <= 2 * need:

@@ -39,8 +39,8 @@ def identify_trials(
     inv_omega_n: float,
     mgh: float,
     inertia: float,
-    method1: Mapping[str, Any],
-    method2: Mapping[str, Any],
+    model1: Mapping[str, Any],
+    model2: Mapping[str, Any],
 ) -> list[dict[str, Any]]:
     """Identify both models by both estimators from one set of trials.
 
@@ -52,15 +52,15 @@ def identify_trials(
         Sampling rate (Hz), delay and 1/wn (s) of model 2.
     mgh, inertia : float
         The anthropometric pendulum of model 1 (N m/rad, kg m^2).
-    method1 : mapping
+    model1 : mapping
         ``m`` and ``first_lag`` of CR(m).
-    method2 : mapping
+    model2 : mapping
         ``discard_s`` and ``torque_lags`` of the instrumental estimator.
 
     Returns
     -------
     list of dict
-        One per (method, estimator, quantity): ``method``, ``estimator`` ("OLS" or
+        One per (model, estimator, quantity): ``model``, ``estimator`` ("OLS" or
         "CR"), ``quantity``, ``estimate``; model 2's rows also give ``se`` (the
         estimator's own standard error).
 
@@ -70,9 +70,9 @@ def identify_trials(
     >>> theta = np.cumsum(rng.normal(0, 1e-4, 6000)); theta -= theta.mean()
     >>> rows = identify_trials([theta], [600 * theta], fs=100.0, tau=0.08,
     ...                        inv_omega_n=0.1, mgh=500.0, inertia=60.0,
-    ...                        method1={"m": 5, "first_lag": 2},
-    ...                        method2={"discard_s": 1.0, "torque_lags": [1, 2, 3]})
-    >>> sorted({(r["method"], r["estimator"]) for r in rows})
+    ...                        model1={"m": 5, "first_lag": 2},
+    ...                        model2={"discard_s": 1.0, "torque_lags": [1, 2, 3]})
+    >>> sorted({(r["model"], r["estimator"]) for r in rows})
     [(1, 'CR'), (1, 'OLS'), (2, 'CR'), (2, 'OLS')]
     """
     one = (
@@ -87,8 +87,8 @@ def identify_trials(
         inv_omega_n=inv_omega_n,
         mgh=mgh,
         inertia=inertia,
-        method1=method1,
-        method2=method2,
+        model1=model1,
+        model2=model2,
     )[0]
 
 
@@ -102,8 +102,8 @@ def identify_grid(
     inv_omega_n: float,
     mgh: float,
     inertia: float,
-    method1: Mapping[str, Any],
-    method2: Mapping[str, Any],
+    model1: Mapping[str, Any],
+    model2: Mapping[str, Any],
 ) -> list[list[dict[str, Any]]]:
     """Identify both models by both estimators in every cell of a sensor-noise grid.
 
@@ -117,7 +117,7 @@ def identify_grid(
         Per trial: the lean parts (rad) and torque parts (N m).
     cells : sequence of (sequence of float, sequence of float)
         Per cell: the lean weights and the torque weights.
-    fs, tau, inv_omega_n, mgh, inertia, method1, method2
+    fs, tau, inv_omega_n, mgh, inertia, model1, model2
         As :func:`identify_trials`.
 
     Returns
@@ -133,8 +133,8 @@ def identify_grid(
     >>> cells = [([1.0, 0.0], [1.0]), ([1.0, 1e-4], [1.0])]
     >>> rows = identify_grid([[theta, noise]], [[600 * theta]], cells, fs=100.0, tau=0.08,
     ...                      inv_omega_n=0.1, mgh=500.0, inertia=60.0,
-    ...                      method1={"m": 5, "first_lag": 2},
-    ...                      method2={"discard_s": 1.0, "torque_lags": [1, 2, 3]})
+    ...                      model1={"m": 5, "first_lag": 2},
+    ...                      model2={"discard_s": 1.0, "torque_lags": [1, 2, 3]})
     >>> [len(r) for r in rows]  # (2 + 7 quantities) x 2 estimators per cell
     [18, 18]
     """
@@ -144,10 +144,10 @@ def identify_grid(
         fs,
         mgh,
         inertia,
-        method="both",
-        m=int(method1["m"]),
-        first_lag=int(method1["first_lag"]),
-        discard_s=float(method2["discard_s"]),
+        estimators=("cr", "ols"),
+        m=int(model1["m"]),
+        first_lag=int(model1["first_lag"]),
+        discard_s=float(model2["discard_s"]),
     )
     m2 = fit_delayed_pid_grid(
         lean_parts,
@@ -156,9 +156,9 @@ def identify_grid(
         fs,
         tau,
         inv_omega_n,
-        method="both",
-        discard_s=float(method2["discard_s"]),
-        torque_lags=[int(x) for x in method2["torque_lags"]],
+        estimators=("ols", "iv"),
+        discard_s=float(model2["discard_s"]),
+        torque_lags=[int(x) for x in model2["torque_lags"]],
     )
     return [_rows(a, b) for a, b in zip(m1, m2, strict=True)]
 
@@ -169,15 +169,15 @@ def _rows(model1: Mapping[str, tuple[float, float]], fits: Mapping[str, Any]) ->
     for estimator, how in (("OLS", "ols"), ("CR", "cr")):
         k_eff, b_eff = model1[how]
         rows += [
-            {"method": 1, "estimator": estimator, "quantity": "k_eff", "estimate": k_eff},
-            {"method": 1, "estimator": estimator, "quantity": "b_eff", "estimate": b_eff},
+            {"model": 1, "estimator": estimator, "quantity": "k_eff", "estimate": k_eff},
+            {"model": 1, "estimator": estimator, "quantity": "b_eff", "estimate": b_eff},
         ]
     for estimator, how in (("OLS", "ols"), ("CR", "iv")):
         fit = fits[how]
         se = np.sqrt(np.clip(np.diag(fit.cov), 0.0, None))
         rows += [
             {
-                "method": 2,
+                "model": 2,
                 "estimator": estimator,
                 "quantity": g,
                 "estimate": fit.gains[g],
@@ -187,14 +187,14 @@ def _rows(model1: Mapping[str, tuple[float, float]], fits: Mapping[str, Any]) ->
         ]
         rows += [
             {
-                "method": 2,
+                "model": 2,
                 "estimator": estimator,
                 "quantity": "k_plus_kp",
                 "estimate": fit.gains["k"] + fit.gains["kp"],
                 "se": fit.sum_se("k", "kp"),
             },
             {
-                "method": 2,
+                "model": 2,
                 "estimator": estimator,
                 "quantity": "b_plus_kd",
                 "estimate": fit.gains["b"] + fit.gains["kd"],

@@ -55,7 +55,7 @@ def plot_heatmaps(summary: pd.DataFrame, duration: float) -> Figure:
 
     Examples
     --------
-    >>> rows = [dict(design=d, duration_s=60.0, laser_sd_m=l, cop_sd_m=c, method=m,
+    >>> rows = [dict(design=d, duration_s=60.0, laser_sd_m=l, cop_sd_m=c, model=m,
     ...              estimator=e, quantity=q, median_abs_error_pct=10.0)
     ...         for d in ("white", "cohort") for l in (0.0, 1e-5) for c in (0.0, 5e-5)
     ...         for m, q, _ in PANELS for e in ("OLS", "CR")]
@@ -79,13 +79,13 @@ def plot_heatmaps(summary: pd.DataFrame, duration: float) -> Figure:
         squeeze=False,
     )
     mesh = None
-    for r, (method, quantity, title) in enumerate(PANELS):
+    for r, (model, quantity, title) in enumerate(PANELS):
         for c, (design, estimator) in enumerate(columns):
             ax = axes[r, c]
             sub = table[
                 (table["design"] == design)
                 & (table["estimator"] == estimator)
-                & (table["method"] == method)
+                & (table["model"] == model)
                 & (table["quantity"] == quantity)
             ]
             grid = np.full((cops.size, lasers.size), np.nan)
@@ -150,7 +150,7 @@ def plot_scatter(estimates: pd.DataFrame) -> Figure:
 
     Examples
     --------
-    >>> rows = [dict(design="white", method=m, estimator=e, quantity=q, true=1.0,
+    >>> rows = [dict(design="white", model=m, estimator=e, quantity=q, true=1.0,
     ...              estimate=1.1) for m, q, _ in PANELS for e in ("OLS", "CR")]
     >>> len(plot_scatter(pd.DataFrame(rows)).axes)
     6
@@ -163,11 +163,11 @@ def plot_scatter(estimates: pd.DataFrame) -> Figure:
         squeeze=False,
     )
     for r, design in enumerate(designs):
-        for c, (method, quantity, title) in enumerate(PANELS):
+        for c, (model, quantity, title) in enumerate(PANELS):
             ax = axes[r, c]
             sub = estimates[
                 (estimates["design"] == design)
-                & (estimates["method"] == method)
+                & (estimates["model"] == model)
                 & (estimates["quantity"] == quantity)
             ]
             for estimator, (marker, color) in _STYLE.items():
@@ -198,7 +198,7 @@ def plot_scatter(estimates: pd.DataFrame) -> Figure:
 
 
 def plot_groups(groups: pd.DataFrame, levels: Sequence[str]) -> Figure:
-    """Draw the group difference each method finds beside the true one.
+    """Draw the group difference each model finds beside the true one.
 
     Parameters
     ----------
@@ -216,7 +216,7 @@ def plot_groups(groups: pd.DataFrame, levels: Sequence[str]) -> Figure:
 
     Examples
     --------
-    >>> g = pd.DataFrame([dict(cohort="default", design="white", method=m, estimator=e,
+    >>> g = pd.DataFrame([dict(cohort="default", design="white", model=m, estimator=e,
     ...                        quantity=q, mean_young=1.0, mean_elderly=1.2, p_student=0.3,
     ...                        note="")
     ...                   for m, q in [(1, "k_eff"), (1, "b_eff"), (2, "k_plus_kp"),
@@ -241,17 +241,17 @@ def plot_groups(groups: pd.DataFrame, levels: Sequence[str]) -> Figure:
         for c, (kind, unit, quantity) in enumerate(kinds):
             ax = axes[r, c]
             labels, diffs, ps = [], [], []
-            for estimator, method in bars:
+            for estimator, model in bars:
                 row = g[
                     (g["estimator"] == estimator)
-                    & (g["method"] == method)
-                    & (g["quantity"] == quantity[method])
+                    & (g["model"] == model)
+                    & (g["quantity"] == quantity[model])
                 ]
                 if row.empty or f"mean_{b}" not in row or pd.isna(row[f"mean_{b}"].iloc[0]):
                     continue
                 row = row.iloc[0]
                 labels.append(
-                    f"{estimator}\nmodel {method}" if estimator != "truth" else "true\nvalue"
+                    f"{estimator}\nmodel {model}" if estimator != "truth" else "true\nvalue"
                 )
                 diffs.append(row[f"mean_{b}"] - row[f"mean_{a}"])
                 ps.append(row["p_student"])
@@ -289,7 +289,7 @@ def plot_realdata(table: pd.DataFrame, references: Sequence[Mapping[str, object]
 
     Examples
     --------
-    >>> t = pd.DataFrame([dict(subject=s, group="Young", method=m, estimator=e, quantity=q,
+    >>> t = pd.DataFrame([dict(subject=s, group="Young", model=m, estimator=e, quantity=q,
     ...                        normalised=1.0)
     ...                   for s in "12" for m, q in [(1, "k_eff"), (1, "b_eff"),
     ...                                              (2, "k_plus_kp"), (2, "b_plus_kd")]
@@ -306,12 +306,12 @@ def plot_realdata(table: pd.DataFrame, references: Sequence[Mapping[str, object]
     ]
     offsets = {(1, "OLS"): -0.24, (1, "CR"): -0.08, (2, "OLS"): 0.08, (2, "CR"): 0.24}
     for ax, (kind, quantity, label) in zip(axes, kinds, strict=True):
-        for (method, estimator), dx in offsets.items():
+        for (model, estimator), dx in offsets.items():
             marker, color = _STYLE[estimator]
             sub = table[
-                (table["method"] == method)
+                (table["model"] == model)
                 & (table["estimator"] == estimator)
-                & (table["quantity"] == quantity[method])
+                & (table["quantity"] == quantity[model])
             ].set_index("subject")
             x = [i + dx for i, s in enumerate(subjects) if s in sub.index]
             y = [sub.loc[s, "normalised"] for s in subjects if s in sub.index]
@@ -320,9 +320,9 @@ def plot_realdata(table: pd.DataFrame, references: Sequence[Mapping[str, object]
                 y,
                 marker,
                 color=color,
-                mfc="white" if method == 1 else color,
+                mfc="white" if model == 1 else color,
                 ms=6,
-                label=f"model {method}, {estimator}",
+                label=f"model {model}, {estimator}",
             )
         for ref in references:
             if ref["kind"] == kind:

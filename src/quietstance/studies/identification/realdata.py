@@ -38,8 +38,8 @@ def identify_hbedb(
     *,
     tau: float,
     inv_omega_n_grid: Sequence[float],
-    method1: Mapping[str, Any],
-    method2: Mapping[str, Any],
+    model1: Mapping[str, Any],
+    model2: Mapping[str, Any],
     com_estimator: str,
     min_duration: float,
     plausibility: Plausibility | None = None,
@@ -55,7 +55,7 @@ def identify_hbedb(
         The neural delay of model 2 (s); ``tau`` times the sampling rate a whole number.
     inv_omega_n_grid : sequence of float
         Candidate 1/wn values (s).
-    method1, method2 : mapping
+    model1, model2 : mapping
         As :func:`~.fits.identify_trials`.
     com_estimator : {"lowpass", "integration"}
         The force-plate COM estimator.
@@ -67,7 +67,7 @@ def identify_hbedb(
     Returns
     -------
     DataFrame
-        One row per (subject, method, estimator, quantity): ``subject``, ``group``,
+        One row per (subject, model, estimator, quantity): ``subject``, ``group``,
         ``n_trials``, ``mgh`` (N m/rad), ``estimate``, ``normalised`` (estimate / mgh:
         dimensionless for a stiffness, s for a damping) and ``inv_omega_n_chosen``.
 
@@ -77,8 +77,8 @@ def identify_hbedb(
     >>> from quietstance.recordings.hbedb import open_hbedb
     >>> db = open_hbedb(pathlib.Path(quietstance.__file__).parents[2] / "data/hbedb_sample")
     >>> t = identify_hbedb(db, tau=0.08, inv_omega_n_grid=[0.1], com_estimator="lowpass",
-    ...                    method1={"m": 10, "first_lag": 2}, min_duration=10.0,
-    ...                    method2={"discard_s": 1.0, "torque_lags": [1, 2, 3, 5]})
+    ...                    model1={"m": 10, "first_lag": 2}, min_duration=10.0,
+    ...                    model2={"discard_s": 1.0, "torque_lags": [1, 2, 3, 5]})
     >>> t["subject"].nunique()
     5
     """
@@ -101,7 +101,7 @@ def identify_hbedb(
         n = min(len(t) for t in thetas)  # model 1 pools trials of one length
         thetas, torques = [t[:n] for t in thetas], [t[:n] for t in torques]
         chosen, _ = scan_inv_omega_n(
-            thetas, torques, fs, tau, list(inv_omega_n_grid), discard_s=float(method2["discard_s"])
+            thetas, torques, fs, tau, list(inv_omega_n_grid), discard_s=float(model2["discard_s"])
         )
         mgh = body.m * G * body.h
         for r in identify_trials(
@@ -112,8 +112,8 @@ def identify_hbedb(
             inv_omega_n=chosen,
             mgh=mgh,
             inertia=body.inertia,
-            method1=method1,
-            method2=method2,
+            model1=model1,
+            model2=model2,
         ):
             rows.append(
                 {
@@ -140,15 +140,15 @@ def normalised_summary(table: pd.DataFrame) -> pd.DataFrame:
     Returns
     -------
     DataFrame
-        One row per (method, estimator, quantity): ``n_subjects``, the median and the
+        One row per (model, estimator, quantity): ``n_subjects``, the median and the
         range of ``normalised``.
 
     Examples
     --------
-    >>> t = pd.DataFrame({"method": 1, "estimator": "CR", "quantity": "k_eff",
+    >>> t = pd.DataFrame({"model": 1, "estimator": "CR", "quantity": "k_eff",
     ...                   "normalised": [1.1, 1.3, 1.2]})
     >>> normalised_summary(t)["median"].item()
     1.2
     """
-    grouped = table.groupby(["method", "estimator", "quantity"], sort=True)["normalised"]
+    grouped = table.groupby(["model", "estimator", "quantity"], sort=True)["normalised"]
     return grouped.agg(n_subjects="size", median="median", low="min", high="max").reset_index()

@@ -179,8 +179,8 @@ def identify_subject(
     noise_taus: Sequence[float],
     white_sd_n3: float,
     inv_omega_n_grid: Sequence[float],
-    method1: Mapping[str, Any],
-    method2: Mapping[str, Any],
+    model1: Mapping[str, Any],
+    model2: Mapping[str, Any],
     seed: int,
 ) -> pd.DataFrame:
     """Identify one subject over every design, trial length and sensor-noise cell.
@@ -201,13 +201,13 @@ def identify_subject(
         As :func:`simulate_subject`.
     inv_omega_n_grid : sequence of float
         Candidate 1/wn values (s).
-    method1, method2 : mapping
+    model1, model2 : mapping
         As :func:`.fits.identify_trials`.
 
     Returns
     -------
     DataFrame
-        One row per (design, duration, laser_sd, cop_sd, method, estimator, quantity):
+        One row per (design, duration, laser_sd, cop_sd, model, estimator, quantity):
         the subject's ``id`` and ``group``, ``estimate``, ``se`` (model 2), ``true``,
         ``error_pct`` = 100 (estimate / true - 1) (NaN where the true value is 0), and
         ``inv_omega_n_chosen``.
@@ -223,8 +223,8 @@ def identify_subject(
     ...                      cop_sds=[0.0], default_sensors={"laser_d": 0.0, "cop_ap": 0.0},
     ...                      n_trials=1, transient=5.0, fs=100.0, loop=loop,
     ...                      noise_taus=[100.0, 100.0, 0.25], white_sd_n3=15.0,
-    ...                      inv_omega_n_grid=[0.1], method1={"m": 5, "first_lag": 2},
-    ...                      method2={"discard_s": 1.0, "torque_lags": [1, 2, 3]}, seed=1)
+    ...                      inv_omega_n_grid=[0.1], model1={"m": 5, "first_lag": 2},
+    ...                      model2={"discard_s": 1.0, "torque_lags": [1, 2, 3]}, seed=1)
     >>> len(t)  # (2 + 7 quantities) x 2 estimators
     18
     """
@@ -259,7 +259,7 @@ def identify_subject(
                 fs,
                 float(loop["tau"]),
                 list(inv_omega_n_grid),
-                discard_s=float(method2["discard_s"]),
+                discard_s=float(model2["discard_s"]),
             )
             per_cell = identify_grid(
                 lean,
@@ -270,8 +270,8 @@ def identify_subject(
                 inv_omega_n=chosen,
                 mgh=mgh,
                 inertia=inertia,
-                method1=method1,
-                method2=method2,
+                model1=model1,
+                model2=model2,
             )
             label = {"design": design, "duration_s": float(duration)}
             out += _scored(subject, label, cells, per_cell, truth, chosen)

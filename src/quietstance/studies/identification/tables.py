@@ -27,12 +27,12 @@ __all__ = [
 SUMMED = ("k_eff", "b_eff", "k_plus_kp", "b_plus_kd")
 """The stiffness and damping sums that :func:`per_mgh` normalises."""
 
-KEYS = ["design", "duration_s", "laser_sd_m", "cop_sd_m", "method", "estimator", "quantity"]
+KEYS = ["design", "duration_s", "laser_sd_m", "cop_sd_m", "model", "estimator", "quantity"]
 """The columns that identify one cell of the error summary."""
 
 
 def error_summary(estimates: pd.DataFrame) -> pd.DataFrame:
-    """Summarise the per-subject errors of every cell, method, estimator and quantity.
+    """Summarise the per-subject errors of every cell, model, estimator and quantity.
 
     Parameters
     ----------
@@ -50,7 +50,7 @@ def error_summary(estimates: pd.DataFrame) -> pd.DataFrame:
     Examples
     --------
     >>> t = pd.DataFrame({"design": "white", "duration_s": 60.0, "laser_sd_m": 0.0,
-    ...                   "cop_sd_m": 0.0, "method": 1, "estimator": "CR",
+    ...                   "cop_sd_m": 0.0, "model": 1, "estimator": "CR",
     ...                   "quantity": "k_eff", "error_pct": [-10.0, 5.0, 20.0]})
     >>> error_summary(t)["median_abs_error_pct"].item()
     10.0
@@ -84,14 +84,14 @@ def delay_free_bias(summary: pd.DataFrame) -> pd.DataFrame:
     Examples
     --------
     >>> s = pd.DataFrame({"design": "white", "duration_s": 60.0, "laser_sd_m": [0.0, 1e-5],
-    ...                   "cop_sd_m": 0.0, "method": 1, "estimator": "CR",
+    ...                   "cop_sd_m": 0.0, "model": 1, "estimator": "CR",
     ...                   "quantity": "k_eff", "n_subjects": 3, "median_abs_error_pct": 40.0,
     ...                   "median_error_pct": 40.0, "iqr_error_pct": 5.0})
     >>> len(delay_free_bias(s))
     1
     """
     rows = summary[
-        (summary["method"] == 1) & (summary["laser_sd_m"] == 0) & (summary["cop_sd_m"] == 0)
+        (summary["model"] == 1) & (summary["laser_sd_m"] == 0) & (summary["cop_sd_m"] == 0)
     ]
     keep = ["design", "duration_s", "estimator", "quantity", "n_subjects"]
     return rows[[*keep, "median_error_pct", "median_abs_error_pct", "iqr_error_pct"]].reset_index(
@@ -142,7 +142,7 @@ def group_comparison(
     ----------
     estimates : DataFrame
         Rows of one sensor-noise cell and trial length (with ``cohort``, ``design``,
-        ``method``, ``estimator``, ``quantity``, ``id``, ``group``, ``estimate``,
+        ``model``, ``estimator``, ``quantity``, ``id``, ``group``, ``estimate``,
         ``true``).
     levels : sequence of str, length 2
         The two groups (first minus second).
@@ -152,14 +152,14 @@ def group_comparison(
     Returns
     -------
     DataFrame
-        One row per (cohort, design, method, estimator, quantity), with ``estimator``
+        One row per (cohort, design, model, estimator, quantity), with ``estimator``
         ``truth`` for the true values: each group's n and mean, the difference, and
         Student's and Welch's p (:func:`quietstance.stats.group_tests`), or ``note``.
 
     Examples
     --------
     >>> rng = np.random.default_rng(0)
-    >>> t = pd.DataFrame({"cohort": "default", "design": "white", "method": 1,
+    >>> t = pd.DataFrame({"cohort": "default", "design": "white", "model": 1,
     ...                   "estimator": "CR", "quantity": "k_eff",
     ...                   "group": ["young"] * 5 + ["elderly"] * 5, "id": range(10),
     ...                   "estimate": rng.normal(700, 50, 10), "true": rng.normal(700, 40, 10)})
@@ -167,8 +167,8 @@ def group_comparison(
     ['CR', 'truth']
     """
     a, b = levels
-    keys = ["cohort", "design", "method", "estimator", "quantity"]
-    truth = estimates.drop_duplicates(["cohort", "design", "method", "quantity", "id"]).assign(
+    keys = ["cohort", "design", "model", "estimator", "quantity"]
+    truth = estimates.drop_duplicates(["cohort", "design", "model", "quantity", "id"]).assign(
         estimator="truth", estimate=lambda t: t["true"]
     )
     rows = []
@@ -285,7 +285,7 @@ def group_estimates(
     Examples
     --------
     >>> row = dict(design="white", duration_s=300.0, laser_sd_m=0.0, cop_sd_m=0.0,
-    ...            method=2, estimator="OLS", quantity="k_plus_kp", estimate=700.0,
+    ...            model=2, estimator="OLS", quantity="k_plus_kp", estimate=700.0,
     ...            se=7.0, true=690.0)
     >>> est = pd.DataFrame([row | {"cohort": "default", "id": i} for i in ("Y1", "Y2")]
     ...                    + [row | {"cohort": "variant", "id": "Y2", "estimate": 800.0}])

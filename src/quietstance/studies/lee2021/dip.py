@@ -83,7 +83,7 @@ def identification_study(
     Returns
     -------
     DataFrame
-        One row per (sigma_e, sigma_v, iteration, method) with ``e_A``, ``e_K``
+        One row per (sigma_e, sigma_v, iteration, estimator) with ``e_A``, ``e_K``
         (fractions) and ``order`` (the VAR order; 1 for OLS and CR).
 
     Examples
@@ -96,7 +96,7 @@ def identification_study(
     ...                          sigma_eta=0.01, n_trials=2, n_steps=1000, dt=0.01,
     ...                          iterations=1, m=5, yw_max_order=2,
     ...                          rng=np.random.default_rng(0))
-    >>> t["method"].tolist()
+    >>> t["estimator"].tolist()
     ['OLS', 'CR(5)', 'YW-AIC']
     """
     a_c, b_c = linearise(body)
@@ -126,7 +126,7 @@ def identification_study(
                     f"CR({m})": (cr_estimate_from_data(trials, m), 1),
                     "YW-AIC": (yule_walker_var(trials, order)[0][0], order),
                 }
-                for method, (a_d, p) in estimates.items():
+                for estimator, (a_d, p) in estimates.items():
                     a_cl, k_hat = gains_from_discrete(a_d, a_c, b_c, dt)
                     rows.append(
                         {
@@ -134,7 +134,7 @@ def identification_study(
                             "sigma_v": float(s_v),
                             "sigma_eta": float(sigma_eta),
                             "iteration": it,
-                            "method": method,
+                            "estimator": estimator,
                             "order": p,
                             "e_A": relative_error(a_cl_true, a_cl),
                             "e_K": relative_error(k_x, k_hat),
@@ -144,7 +144,7 @@ def identification_study(
 
 
 def summary_tables(errors: pd.DataFrame) -> dict[str, pd.DataFrame]:
-    """Summarise e_A and e_K (%) per case and method, and per noise cell (Figs. 4-5).
+    """Summarise e_A and e_K (%) per case and estimator, and per noise cell (Figs. 4-5).
 
     Parameters
     ----------
@@ -154,30 +154,30 @@ def summary_tables(errors: pd.DataFrame) -> dict[str, pd.DataFrame]:
     Returns
     -------
     dict of str to DataFrame
-        ``summary``: per (case, method, error) over all cells and iterations
-        (``n_estimates`` counts the estimates); ``cells``: per (case, method, error,
+        ``summary``: per (case, estimator, error) over all cells and iterations
+        (``n_estimates`` counts the estimates); ``cells``: per (case, estimator, error,
         sigma_eta, sigma_e, sigma_v) over the iterations. Both have the columns of
         :func:`quietstance.stats.summarise` of ``value_pct``.
 
     Examples
     --------
     >>> errors = pd.DataFrame({"case": "case1", "sigma_e": 0.01, "sigma_v": 0.001,
-    ...                        "sigma_eta": 0.01, "iteration": [0, 1], "method": "OLS",
+    ...                        "sigma_eta": 0.01, "iteration": [0, 1], "estimator": "OLS",
     ...                        "order": 1, "e_A": [0.1, 0.3], "e_K": [0.2, 0.2]})
     >>> summary_tables(errors)["summary"][["error", "mean_value_pct"]].values.tolist()
     [['e_A', 20.0], ['e_K', 20.0]]
     """
     long = errors.melt(
-        id_vars=["case", "sigma_e", "sigma_v", "sigma_eta", "iteration", "method", "order"],
+        id_vars=["case", "sigma_e", "sigma_v", "sigma_eta", "iteration", "estimator", "order"],
         value_vars=["e_A", "e_K"],
         var_name="error",
         value_name="value",
     )
     long["value_pct"] = 100 * long["value"]
-    summary = summarise(long, ["case", "method", "error"], "value_pct").rename(
+    summary = summarise(long, ["case", "estimator", "error"], "value_pct").rename(
         columns={"n_iterations": "n_estimates"}
     )
     cells = summarise(
-        long, ["case", "method", "error", "sigma_eta", "sigma_e", "sigma_v"], "value_pct"
+        long, ["case", "estimator", "error", "sigma_eta", "sigma_e", "sigma_v"], "value_pct"
     )
     return {"summary": summary, "cells": cells}

@@ -14,7 +14,7 @@ from ...plotting import fraction_label, plt
 
 __all__ = ["plot_fig1", "plot_fig2", "plot_fig4", "plot_fig5"]
 
-METHOD_STYLE = {
+ESTIMATOR_STYLE = {
     "OLS": {"color": "#1f77b4", "marker": "o"},
     "CR(1)": {"color": "#d62728", "marker": "s"},
     "CR(10)": {"color": "#2ca02c", "marker": "^"},
@@ -22,15 +22,15 @@ METHOD_STYLE = {
 _FALLBACK_COLORS = ["#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"]
 
 
-def _method_order(methods: list[str]) -> list[str]:
-    """Order the methods: OLS first, then CR(m) by m."""
+def _estimator_order(estimators: list[str]) -> list[str]:
+    """Order the estimators: OLS first, then CR(m) by m."""
 
     def key(name: str) -> tuple[int, int]:
         if name == "OLS":
             return (0, 0)
         return (1, int(name[3:-1]) if name.startswith("CR(") else 0)
 
-    return sorted(methods, key=key)
+    return sorted(estimators, key=key)
 
 
 def plot_fig1(summary: pd.DataFrame, clip_quantile: float = 0.95) -> Figure:
@@ -44,7 +44,7 @@ def plot_fig1(summary: pd.DataFrame, clip_quantile: float = 0.95) -> Figure:
     ----------
     summary : DataFrame
         :func:`~quietstance.studies.lee2021.scalar.fig1_tables`'s table (columns
-        method, sigma_r, a, mean_error, sd_error, ols_expected_error_eq17,
+        estimator, sigma_r, a, mean_error, sd_error, ols_expected_error_eq17,
         n_iterations).
     clip_quantile : float, default 0.95
         Quantile of the error-bar extents that sets the y-range, in (0, 1].
@@ -63,7 +63,7 @@ def plot_fig1(summary: pd.DataFrame, clip_quantile: float = 0.95) -> Figure:
     2
     """
     sigmas = sorted(summary["sigma_r"].unique())
-    methods = _method_order(list(summary["method"].unique()))
+    estimators = _estimator_order(list(summary["estimator"].unique()))
     fig, axes = plt.subplots(1, len(sigmas), figsize=(3.3 * len(sigmas), 4.4), squeeze=False)
     a_values = np.sort(summary["a"].unique())
     step = float(np.min(np.diff(a_values))) if a_values.size > 1 else 0.1
@@ -71,17 +71,19 @@ def plot_fig1(summary: pd.DataFrame, clip_quantile: float = 0.95) -> Figure:
     for ax, sr in zip(axes[0], sigmas, strict=True):
         panel = summary[summary["sigma_r"] == sr]
         extent = (panel["mean_error"].abs() + panel["sd_error"].fillna(0)).to_numpy()
-        ols_extent = extent[(panel["method"] == "OLS").to_numpy()]
+        ols_extent = extent[(panel["estimator"] == "OLS").to_numpy()]
         ylim = 1.15 * max(
             float(np.quantile(extent, clip_quantile)),
             float(ols_extent.max()) if ols_extent.size else 0.0,
             1e-3,
         )
         off_scale: list[str] = []
-        for j, method in enumerate(methods):
-            rows = panel[panel["method"] == method].sort_values("a")
-            style = METHOD_STYLE.get(method, {"color": _FALLBACK_COLORS[j % 6], "marker": "D"})
-            x = rows["a"].to_numpy() + (j - (len(methods) - 1) / 2) * dodge
+        for j, estimator in enumerate(estimators):
+            rows = panel[panel["estimator"] == estimator].sort_values("a")
+            style = ESTIMATOR_STYLE.get(
+                estimator, {"color": _FALLBACK_COLORS[j % 6], "marker": "D"}
+            )
+            x = rows["a"].to_numpy() + (j - (len(estimators) - 1) / 2) * dodge
             ax.errorbar(
                 x,
                 rows["mean_error"],
@@ -91,20 +93,21 @@ def plot_fig1(summary: pd.DataFrame, clip_quantile: float = 0.95) -> Figure:
                 ms=3.5,
                 lw=1.0,
                 capsize=1.5,
-                label=method,
+                label=estimator,
             )
             for _, r in rows.iterrows():
                 if abs(r["mean_error"]) + r["sd_error"] > ylim:
                     off_scale.append(
-                        f"{method}, a={r['a']:+.1f}: {r['mean_error']:+.2f} ± {r['sd_error']:.2f}"
+                        f"{estimator}, a={r['a']:+.1f}: "
+                        f"{r['mean_error']:+.2f} ± {r['sd_error']:.2f}"
                     )
-        ols = panel[panel["method"] == "OLS"].sort_values("a")
+        ols = panel[panel["estimator"] == "OLS"].sort_values("a")
         if not ols.empty:
             ax.plot(
                 ols["a"],
                 ols["ols_expected_error_eq17"],
                 "--",
-                color=METHOD_STYLE["OLS"]["color"],
+                color=ESTIMATOR_STYLE["OLS"]["color"],
                 lw=0.8,
                 label="OLS expected, Eq. (17)",
             )
@@ -205,12 +208,14 @@ def _heatmaps(cells: pd.DataFrame, case: str) -> Figure:
     cells = cells[cells["case"] == case] if "case" in cells.columns else cells
     if cells.empty:
         raise ValueError(f"the cell table has no rows for case {case!r}")
-    methods = ["OLS", *sorted(m for m in cells["method"].unique() if m.startswith("CR"))]
+    estimators = ["OLS", *sorted(m for m in cells["estimator"].unique() if m.startswith("CR"))]
     errors = ["e_A", "e_K"]
-    fig, axes = plt.subplots(len(methods), 2, figsize=(9.5, 3.6 * len(methods)), squeeze=False)
-    for r, method in enumerate(methods):
+    fig, axes = plt.subplots(
+        len(estimators), 2, figsize=(9.5, 3.6 * len(estimators)), squeeze=False
+    )
+    for r, estimator in enumerate(estimators):
         for c, err in enumerate(errors):
-            sub = cells[(cells["method"] == method) & (cells["error"] == err)]
+            sub = cells[(cells["estimator"] == estimator) & (cells["error"] == err)]
             grid = sub.pivot(index="sigma_e", columns="sigma_v", values="mean_value_pct")
             ax = axes[r, c]
             image = ax.imshow(grid.to_numpy(), origin="lower", cmap="viridis", aspect="auto")
@@ -232,7 +237,7 @@ def _heatmaps(cells: pd.DataFrame, case: str) -> Figure:
             ax.set_xlabel(r"measurement noise $\sigma_v$")
             ax.set_ylabel(r"sensory noise $\sigma_e$")
             label = "$e_A$" if err == "e_A" else "$e_K$"
-            ax.set_title(f"{method}: mean {label} (%)", fontsize=10)
+            ax.set_title(f"{estimator}: mean {label} (%)", fontsize=10)
             fig.colorbar(image, ax=ax, shrink=0.85)
     eta = cells["sigma_eta"].iloc[0] if "sigma_eta" in cells.columns else None
     fig.suptitle(
@@ -254,14 +259,14 @@ def plot_fig4(cells: pd.DataFrame, case: str) -> Figure:
     ----------
     cells : DataFrame
         :func:`~quietstance.studies.lee2021.dip.summary_tables`'s ``cells`` table
-        (columns case, method, error, sigma_e, sigma_v, sigma_eta, mean_value_pct).
+        (columns case, estimator, error, sigma_e, sigma_v, sigma_eta, mean_value_pct).
     case : str
         The LQR case drawn.
 
     Returns
     -------
     matplotlib.figure.Figure
-        A (methods x 2) grid of heatmaps.
+        A (estimators x 2) grid of heatmaps.
 
     Raises
     ------
@@ -273,7 +278,7 @@ def plot_fig4(cells: pd.DataFrame, case: str) -> Figure:
     >>> cells = pd.DataFrame([(c, m, e, se, sv, 0.01, 10.0 * se + sv)
     ...     for c in ["case1"] for m in ["OLS", "CR(10)"] for e in ["e_A", "e_K"]
     ...     for se in [0.01, 0.03] for sv in [0.001, 0.005]],
-    ...     columns=["case", "method", "error", "sigma_e", "sigma_v", "sigma_eta",
+    ...     columns=["case", "estimator", "error", "sigma_e", "sigma_v", "sigma_eta",
     ...              "mean_value_pct"])
     >>> len(plot_fig4(cells, "case1").axes)  # 4 heatmaps and their colour bars
     8
@@ -296,13 +301,13 @@ def plot_fig5(cells: pd.DataFrame, case: str) -> Figure:
     Returns
     -------
     matplotlib.figure.Figure
-        A (methods x 2) grid of heatmaps.
+        A (estimators x 2) grid of heatmaps.
 
     Examples
     --------
     >>> cells = pd.DataFrame([("case2", m, e, 0.01, sv, 0.01, 5.0)
     ...     for m in ["OLS", "CR(10)"] for e in ["e_A", "e_K"] for sv in [0.001, 0.005]],
-    ...     columns=["case", "method", "error", "sigma_e", "sigma_v", "sigma_eta",
+    ...     columns=["case", "estimator", "error", "sigma_e", "sigma_v", "sigma_eta",
     ...              "mean_value_pct"])
     >>> plot_fig5(cells, "case2").axes[0].get_title()
     'OLS: mean $e_A$ (%)'

@@ -166,7 +166,7 @@ def scalar_method_comparison(
     Returns
     -------
     DataFrame
-        One row per (method, a, sigma_r, iteration) with columns ``method``
+        One row per (estimator, a, sigma_r, iteration) with columns ``estimator``
         (``OLS`` or ``CR(m)``), ``m`` (empty for OLS), ``a``, ``sigma_r``,
         ``sigma_w``, ``sigma_v``, ``n_trials``, ``n_samples``, ``iteration``,
         ``a_hat`` and ``error`` (= a_hat - a).
@@ -175,7 +175,7 @@ def scalar_method_comparison(
     --------
     >>> est = scalar_method_comparison([0.5], [1.0], n_trials=5, n_samples=3000,
     ...                                iterations=4, m_values=[10], seed=1)
-    >>> means = est.groupby("method")["error"].mean()
+    >>> means = est.groupby("estimator")["error"].mean()
     >>> bool(means["OLS"] < -0.1 and abs(means["CR(10)"]) < 0.05)  # Eq. (17): OLS biased
     True
     """
@@ -219,14 +219,15 @@ def scalar_method_comparison(
         np.arange(iterations), np.arange(sr.size), np.arange(a.size), indexing="ij"
     )
     frames = []
-    for method, parts in estimates.items():
+    for estimator, parts in estimates.items():
         a_hat = np.concatenate(parts, axis=0)
         frames.append(
             pd.DataFrame(
                 {
-                    "method": method,
+                    "estimator": estimator,
                     "m": pd.array(
-                        [None if method == "OLS" else int(method[3:-1])] * a_hat.size, dtype="Int64"
+                        [None if estimator == "OLS" else int(estimator[3:-1])] * a_hat.size,
+                        dtype="Int64",
                     ),
                     "a": a[a_idx].ravel(),
                     "sigma_r": sr[sr_idx].ravel(),
@@ -242,7 +243,7 @@ def scalar_method_comparison(
     out = pd.concat(frames, ignore_index=True)
     out["error"] = out["a_hat"] - out["a"]
     return out.sort_values(
-        ["method", "sigma_r", "a", "iteration"], kind="stable", ignore_index=True
+        ["estimator", "sigma_r", "a", "iteration"], kind="stable", ignore_index=True
     )
 
 
@@ -379,7 +380,7 @@ def cr_hyperparameter_study(
 
 
 def fig1_tables(estimates: pd.DataFrame, g: float = 1.0, h: float = 1.0) -> pd.DataFrame:
-    """Summarise Fig. 1: mean, SD and quantiles of a_hat - a per method, sigma_r and a.
+    """Summarise Fig. 1: mean, SD and quantiles of a_hat - a per estimator, sigma_r and a.
 
     Adds ``ols_expected_error_eq17`` on the OLS rows (empty on the CR rows): the
     large-sample OLS error of Eq. (17),
@@ -395,19 +396,19 @@ def fig1_tables(estimates: pd.DataFrame, g: float = 1.0, h: float = 1.0) -> pd.D
     Returns
     -------
     DataFrame
-        One row per (method, m, sigma_r, sigma_w, sigma_v, a) with the summary of
+        One row per (estimator, m, sigma_r, sigma_w, sigma_v, a) with the summary of
         :func:`quietstance.stats.summarise` and ``ols_expected_error_eq17``.
 
     Examples
     --------
     >>> est = scalar_method_comparison([0.5], [1.0], n_trials=2, n_samples=200,
     ...                                iterations=3, m_values=[1], seed=1)
-    >>> fig1_tables(est)[["method", "ols_expected_error_eq17"]].round(3).values.tolist()
+    >>> fig1_tables(est)[["estimator", "ols_expected_error_eq17"]].round(3).values.tolist()
     [['CR(1)', nan], ['OLS', -0.214]]
     """
-    out = summarise(estimates, ["method", "m", "sigma_r", "sigma_w", "sigma_v", "a"], "error")
+    out = summarise(estimates, ["estimator", "m", "sigma_r", "sigma_w", "sigma_v", "a"], "error")
     expected = scalar_ols_expected(out["a"], out["sigma_w"], out["sigma_v"], g, h) - out["a"]
-    out["ols_expected_error_eq17"] = expected.where(out["method"] == "OLS")
+    out["ols_expected_error_eq17"] = expected.where(out["estimator"] == "OLS")
     return out
 
 
