@@ -384,7 +384,7 @@
 - id: identification-groups
   paper: Identification (both)
   figure: (ours) group difference
-  title: the young-elderly difference each method finds beside the true one, default cohort and the stiffer, more damped elderly variant
+  title: the young-elderly difference each model and estimator finds beside the true one, default cohort and the stiffer, more damped elderly variant
   rules: [identification_synthetic_draw_cohort, identification_synthetic_identify, identification_synthetic_summarise, identification_synthetic_plot_groups]
   compute:
     - quietstance.studies.masani2014.experiment.cohort.draw_cohort

@@ -1,6 +1,6 @@
 """The ids of the simulation claims judged over the noise map.
 
-No imports: the workflow reads them at parse time, to hand each rule the entries of the
+Studies layer (Masani et al. 2014's simulation study). No imports: the workflow reads them at parse time, to hand each rule the entries of the
 claims spec that it judges.
 """
 
