@@ -1,7 +1,7 @@
 """The ids of the simulation claims judged over the noise map.
 
-Studies layer (Masani et al. 2014's simulation study). No imports: the workflow reads them at parse time, to hand each rule the entries of the
-claims spec that it judges.
+Studies layer (Masani et al. 2014's simulation study). No imports: the workflow reads
+them at parse time, to hand each rule the entries of the claims spec that it judges.
 """
 
 __all__ = ["CONCLUSIONS", "MAP_CLAIMS"]
