@@ -7,9 +7,17 @@ import copy
 import numpy as np
 import pytest
 import yaml
-from snakemake_runs import REPO, small_config
+from snakemake_runs import REPO, make_workdir, small_config, snakemake
 
-from quietstance.studies.config import ConfigError, check_config, plain, schema_errors, validate
+from quietstance.studies.config import (
+    ConfigError,
+    check_config,
+    coerce_overrides,
+    duplicate_keys,
+    plain,
+    schema_errors,
+    validate,
+)
 from quietstance.studies.lee2021.settings import DipCaseSettings, ScalarSettings
 from quietstance.studies.masani2014.settings import (
     LoopSettings,
@@ -199,3 +207,154 @@ def test_run_settings_refuse_a_step_that_does_not_divide_the_delay():
     loop = LoopSettings(9.81, 5.0, 0.08, "ideal", 100.0)
     with pytest.raises(ValueError, match="whole number of steps"):
         RunSettings(1, 0.003, 1.0, 0.0, 10.0, 4).run_plan_kwargs(loop)
+
+
+# ------------------------------------------------ class 4: --config values, duplicate keys
+
+
+def _merged(overrides: dict) -> dict:
+    """FULL with ``overrides`` merged in, as Snakemake's update_config does."""
+    cfg = copy.deepcopy(FULL)
+
+    def merge(into, given):
+        for key, value in given.items():
+            if isinstance(value, dict) and isinstance(into.get(key), dict):
+                merge(into[key], value)
+            else:
+                into[key] = copy.deepcopy(value)
+
+    merge(cfg, overrides)
+    return cfg
+
+
+@pytest.mark.parametrize(
+    ("overrides", "path", "value"),
+    [
+        (
+            {"masani2014": {"experiment": {"protocol": {"fs": "1000.0"}}}},
+            "masani2014.experiment.protocol.fs",
+            1000.0,
+        ),
+        ({"masani2014": {"experiment": {"protocol": {"n_trials": "3"}}}}, "", None),
+        (
+            {"masani2014": {"simulation": {"plausibility": {"exclude": "true"}}}},
+            "masani2014.simulation.plausibility.exclude",
+            True,
+        ),
+        ({"loop": {"tau": "8e-2"}}, "loop.tau", 0.08),
+        ({"lee2021": {"dip": {"sigma_e": ["0.01", "0.02"]}}}, "lee2021.dip.sigma_e", [0.01, 0.02]),
+    ],
+    ids=["fs", "n_trials", "boolean", "exponent", "list"],
+)
+def test_class4_nested_config_numbers_are_read_as_numbers(overrides, path, value):
+    """Snakemake leaves nested --config values as text: they are numbers again, then valid."""
+    cfg = _merged(overrides)
+    assert coerce_overrides(cfg, overrides, SCHEMA) == []
+    validate(cfg, SCHEMA)
+    if path:
+        node = cfg
+        for key in path.split("."):
+            node = node[key]
+        assert node == value and type(node) is type(value)
+    else:
+        assert cfg["masani2014"]["experiment"]["protocol"]["n_trials"] == 3
+
+
+@pytest.mark.parametrize(
+    ("overrides", "message"),
+    [
+        (
+            {"masani2014": {"experiment": {"protocol": {"fs": "1000 Hz"}}}},
+            "config key 'masani2014.experiment.protocol.fs' is '1000 Hz' (given with --config): "
+            "expected a number",
+        ),
+        (
+            {"masani2014": {"experiment": {"protocol": {"n_trials": "2.5"}}}},
+            "config key 'masani2014.experiment.protocol.n_trials' is '2.5' (given with "
+            "--config): expected an integer",
+        ),
+        (
+            {"masani2014": {"simulation": {"plausibility": {"exclude": "yes"}}}},
+            "config key 'masani2014.simulation.plausibility.exclude' is 'yes' (given with "
+            "--config): expected true or false",
+        ),
+    ],
+    ids=["unit", "fraction", "boolean"],
+)
+def test_class4_a_config_string_that_is_no_number_is_named_as_given(overrides, message):
+    cfg = _merged(overrides)
+    assert coerce_overrides(cfg, overrides, SCHEMA) == [message]
+
+
+def test_class4_strings_of_the_config_file_and_string_keys_are_left_alone():
+    overrides = {"masani2014": {"experiment": {"source": "123"}}}
+    cfg = _merged(overrides)
+    assert coerce_overrides(cfg, overrides, SCHEMA) == []
+    assert cfg["masani2014"]["experiment"]["source"] == "123"  # a folder name stays text
+    cfg = _merged({"loop": {"tau": "0.08"}})  # from the file itself, not --config
+    coerce_overrides(cfg, {}, SCHEMA)
+    assert any("'loop.tau'" in p for p in schema_errors(cfg, SCHEMA))
+
+
+def test_class4_a_duplicated_key_is_named_with_both_lines(tmp_path):
+    path = tmp_path / "config.yaml"
+    text = (REPO / "config/config.yaml").read_text()
+    path.write_text(text.replace("  tau: 0.08", "  tau: 0.08\n  tau: 0.8", 1))
+    line = text.splitlines().index(next(t for t in text.splitlines() if t.startswith("  tau:")))
+    assert duplicate_keys(path) == [
+        f"config file '{path}': key 'loop.tau' appears twice, on lines {line + 1} and "
+        f"{line + 2} (YAML would keep the last silently): keep one"
+    ]
+
+
+def test_class4_a_duplicated_top_level_block_is_named_with_both_lines(tmp_path):
+    path = tmp_path / "config.yaml"
+    text = (REPO / "config/config.yaml").read_text()
+    lines = text.splitlines()
+    path.write_text(text + "plot:\n  dpi: 100\n")
+    first = lines.index("plot:") + 1
+    problems = duplicate_keys(path)
+    assert problems == [
+        f"config file '{path}': key 'plot' appears twice, on lines {first} and "
+        f"{len(lines) + 1} (YAML would keep the last silently): keep one"
+    ]
+    assert duplicate_keys(REPO / "config/config.yaml") == []
+    assert duplicate_keys(REPO / "tests/data/small_config.yaml") == []
+
+
+@pytest.mark.workflow
+def test_class4_a_nested_config_override_runs_in_a_dry_run(tmp_path):
+    workdir = make_workdir(tmp_path)
+    proc = snakemake(
+        workdir,
+        "-n",
+        "--config",
+        'masani2014={"experiment": {"protocol": {"fs": 1000.0}}}',
+    )
+    assert "is not of type" not in proc.stdout + proc.stderr
+    bad = snakemake(
+        workdir,
+        "-n",
+        "--config",
+        'masani2014={"experiment": {"protocol": {"fs": "1kHz"}}}',
+        check=False,
+    )
+    assert bad.returncode != 0
+    assert (
+        "config key 'masani2014.experiment.protocol.fs' is '1kHz' (given with --config): "
+        "expected a number" in bad.stdout + bad.stderr
+    )
+
+
+@pytest.mark.workflow
+def test_class4_duplicated_keys_of_the_config_files_stop_a_dry_run(tmp_path):
+    workdir = make_workdir(tmp_path)
+    config = workdir / "config" / "config.yaml"
+    config.write_text(config.read_text() + "plot:\n  dpi: 100\n")
+    extra = tmp_path / "extra.yaml"
+    extra.write_text("loop:\n  tau: 0.08\n  tau: 0.09\n")
+    proc = snakemake(workdir, "-n", "--configfile", str(extra), check=False)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert "config file 'config/config.yaml': key 'plot' appears twice" in out, out
+    assert f"config file '{extra}': key 'loop.tau' appears twice, on lines 2 and 3" in out, out

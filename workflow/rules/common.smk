@@ -16,7 +16,13 @@ sys.path.insert(0, os.path.join(workflow.basedir, "src"))
 
 from quietstance.recordings import RecordingError, trial_files
 from quietstance.recordings.hbedb import open_hbedb
-from quietstance.studies.config import ConfigError, plain, validate
+from quietstance.studies.config import (
+    ConfigError,
+    coerce_overrides,
+    duplicate_keys,
+    plain,
+    validate,
+)
 from quietstance.studies.lee2021.settings import DipCaseSettings, ScalarSettings
 from quietstance.studies.masani2014.simulation.map_claims import (
     MAP_CLAIMS as NOISE_MAP_CLAIM_IDS,
@@ -34,11 +40,26 @@ SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 SCHEMA = os.path.join(workflow.basedir, "workflow/schemas/config.schema.yaml")
 
 
+def config_files_used():
+    """The config files this run read (every --configfile, then config/config.yaml of
+    the working directory, the Snakefile's configfile:), each once."""
+    seen = {}
+    for f in map(str, workflow.configfiles):
+        if os.path.isfile(f):
+            seen.setdefault(os.path.abspath(f), f)
+    return list(seen.values())
+
+
 def validate_config(cfg):
-    """Validate the config (schema, then cross-key checks); stop, naming the key."""
+    """Validate the config (duplicate keys of its files, the --config values Snakemake
+    left as text, the schema, then cross-key checks); stop, naming the key."""
     with open(SCHEMA) as fh:
         schema = yaml.load(fh, Loader=SAFE_LOADER)
+    problems = [p for f in config_files_used() for p in duplicate_keys(f)]
+    problems += coerce_overrides(cfg, workflow.config_settings.config or {}, schema)
     try:
+        if problems:
+            raise ConfigError(problems)
         validate(cfg, schema, workdir=os.getcwd())  # the -d working directory
     except ConfigError as exc:
         raise WorkflowError(str(exc)) from None
