@@ -121,6 +121,90 @@ def test_a_factorial_design_with_a_repeated_level_is_refused():
     assert any("time_constants.n3' repeats [0.25]" in p for p in problems), problems
 
 
+# ------------------------------------------------ class 5: bounds that catch slips of 10^3
+
+
+@pytest.mark.parametrize(
+    ("key", "value", "maximum"),
+    [
+        ("masani2014.simulation.noise.sd.n1", 5.0, "0.1"),
+        ("masani2014.simulation.noise.sd.n2", 4500.0, "100.0"),
+        ("masani2014.simulation.noise.sd.n3", 200.0, "100.0"),
+        ("masani2014.experiment.groups.young.noise_sd.n1", [5.0, 0.3], "0.1"),
+        ("masani2014.experiment.groups.elderly.noise_sd.n2", [4500.0, 0.3], "100.0"),
+        ("masani2014.experiment.groups.elderly.noise_sd.n3", [0.5, 300.0], "2.0"),
+        ("identification.white_sd_n3", 15000.0, "1000.0"),
+        ("masani2014.simulation.plausibility.max_excursion_m", 125.0, "1.0"),
+        ("lee2021.dip.sigma_e", [0.01, 30.0], "1.0"),
+        ("lee2021.dip.sigma_v", [0.001, 5.0], "0.1"),
+        ("lee2021.dip.sigma_eta", 10.0e3, "100.0"),
+    ],
+    ids=[
+        "sd-n1",
+        "sd-n2",
+        "sd-n3",
+        "cohort-n1",
+        "cohort-n2",
+        "cohort-log-sd",
+        "white-sd",
+        "excursion",
+        "dip-sigma-e",
+        "dip-sigma-v",
+        "dip-sigma-eta",
+    ],
+)
+def test_class5_an_amplitude_a_thousand_times_too_large_is_refused(key, value, maximum):
+    problems = _problems(_edit(key, value))
+    assert any(f"'{key}" in p and f"maximum of {maximum}" in p for p in problems), problems
+
+
+def test_class5_every_bound_has_its_reason_and_keeps_the_default():
+    """Each new maximum is explained in its description and holds the shipped value."""
+    for key in (
+        "masani2014.simulation.noise.sd.n1",
+        "identification.white_sd_n3",
+        "masani2014.simulation.plausibility.max_excursion_m",
+    ):
+        node = SCHEMA
+        for part in key.split("."):
+            node = node["properties"][part]
+        assert "At most" in node["description"], key
+    assert _problems(FULL) == []
+
+
+def test_class5_hbedb_discard_is_checked_against_its_60_s_trials():
+    problems = _problems(_edit("realdata.hbedb.analysis.discard_s", 29.9))
+    assert problems == [
+        "config key 'realdata.hbedb.analysis.discard_s' is 29.9 s at each end: with "
+        "'realdata.hbedb.analysis.min_duration_s' = 10.0 s, a trial needs 2 x 29.9 + 10.0 = "
+        "69.8 s, longer than the HBEDB's 60-s trials (discard_s at most 25 s)"
+    ]
+    assert _problems(_edit("realdata.hbedb.analysis.discard_s", 25.0)) == []
+
+
+def test_class5_the_lab_rate_must_hold_the_delay_in_whole_samples():
+    cfg = _edit("masani2014.experiment.protocol.fs", 1010.0)
+    cfg["realdata"]["com_validation"]["rates"] = [1010.0, 101.0]
+    problems = _problems(cfg)
+    assert problems == [
+        "config key 'masani2014.experiment.protocol.fs' is 1010.0 Hz, but the delay "
+        "'loop.tau' = 0.08 s must be a whole number of its samples (tau fs = 80.8): give a "
+        "rate that is a multiple of 12.5 Hz"
+    ]
+
+
+def test_class5_a_repeated_noise_level_of_the_levels_design_is_a_config_error():
+    """Before, only the plan job refused n1 = [5, 5, 200] when n2, n3 told the levels apart."""
+    cfg = _edit("masani2014.simulation.noise.time_constants.n1", [5.0, 5.0, 200.0])
+    tcs = cfg["masani2014"]["simulation"]["noise"]["time_constants"]
+    with pytest.raises(ValueError, match="repeats a level"):
+        noise_settings(tcs, "levels")  # what the plan job would say, after the screen
+    assert check_config(cfg) == [
+        "config key 'masani2014.simulation.noise.time_constants.n1' repeats [5.0]: each "
+        "level of a noise must appear once (in the 'levels' design too)"
+    ]
+
+
 # ------------------------------------------------------------------ cross-key constraints
 
 

@@ -87,9 +87,9 @@ properties:
             default:
               case1: {q_diag: [1.0, 1.0, 1.0, 1.0], r_diag: [5.0, 0.2]}
               case2: {q_diag: [1.0, 1.0, 1.0, 1.0], r_diag: [300000.0, 3333333.3333333335]}
-          sigma_e: {description: "Sensory noise SDs sigma_e (rad, rad/s), Table 2: [0.01, 0.03]; the default grid has 5 values, each once.", type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 0}, default: [0.01, 0.015, 0.02, 0.025, 0.03]}
-          sigma_eta: {description: "Motor noise SD sigma_eta (N m), Table 2.", type: number, minimum: 0, default: 0.01}
-          sigma_v: {description: "Measurement noise SDs sigma_v (rad, rad/s), Table 2: [0.001, 0.005]; the default grid has 5 values, each once.", type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 0}, default: [0.001, 0.002, 0.003, 0.004, 0.005]}
+          sigma_e: {description: "Sensory noise SDs sigma_e (rad, rad/s), Table 2: [0.01, 0.03]; the default grid has 5 values, each once. At most 1 (a radian of sensory noise, 30 times Table 2's largest and more than any standing lean: a slip of 10^3, mrad given as rad).", type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 0, maximum: 1.0}, default: [0.01, 0.015, 0.02, 0.025, 0.03]}
+          sigma_eta: {description: "Motor noise SD sigma_eta (N m), Table 2. At most 100 N m (the ankle torque of quiet standing varies by a few N m, and 100 N m is 10^4 times Table 2's 0.01: a slip of units).", type: number, minimum: 0, maximum: 100.0, default: 0.01}
+          sigma_v: {description: "Measurement noise SDs sigma_v (rad, rad/s), Table 2: [0.001, 0.005]; the default grid has 5 values, each once. At most 0.1 (a goniometer or camera reading 6 degrees of noise measures no sway of quiet standing, whose lean is under 0.05 rad: a slip of 10^3).", type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 0, maximum: 0.1}, default: [0.001, 0.002, 0.003, 0.004, 0.005]}
           n_trials: {description: "Trials per estimate n_T (\"Simulation Setup\": 5).", $ref: "#/$defs/positive_int", default: 5}
           duration: {description: "Trial length (s) (\"Simulation Setup\": 90 s).", $ref: "#/$defs/positive_number", default: 90.0}
           dt: {description: "Semi-implicit Euler step and sampling interval (s) (\"Simulation Setup\": 0.01 s).", $ref: "#/$defs/positive_number", default: 0.01}
@@ -447,9 +447,9 @@ properties:
                   additionalProperties: false
                   required: [n1, n2, n3]
                   properties:
-                    n1: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
-                    n2: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
-                    n3: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
+                    n1: {description: "[median (rad), log-SD] of the subjects' sensory noise SD; the median at most 0.1 rad (as masani2014.simulation.noise.sd.n1), the log-SD at most 2 (a factor e^2 = 7 per SD).", type: array, minItems: 2, maxItems: 2, prefixItems: [{type: number, minimum: 0, maximum: 0.1}, {type: number, minimum: 0, maximum: 2.0}]}
+                    n2: {description: "[median (N m), log-SD] of the subjects' motor noise SD; the median at most 100 N m (as masani2014.simulation.noise.sd.n2), the log-SD at most 2.", type: array, minItems: 2, maxItems: 2, prefixItems: [{type: number, minimum: 0, maximum: 100.0}, {type: number, minimum: 0, maximum: 2.0}]}
+                    n3: {description: "[median (N m), log-SD] of the subjects' neuro-mechanical noise SD; the median at most 100 N m (as masani2014.simulation.noise.sd.n3), the log-SD at most 2.", type: array, minItems: 2, maxItems: 2, prefixItems: [{type: number, minimum: 0, maximum: 100.0}, {type: number, minimum: 0, maximum: 2.0}]}
           bounds:
             description: >
               The range within which the synthetic cohort's age (years), height (cm) and
@@ -656,9 +656,9 @@ properties:
                 additionalProperties: false
                 required: [n1, n2, n3]
                 properties:
-                  n1: {description: "Sensory noise SD (rad); not from the paper (see above).", type: number, minimum: 0, default: 0.005}
-                  n2: {description: "Motor noise SD (N m); not from the paper (see above).", type: number, minimum: 0, default: 4.5}
-                  n3: {description: "Neuro-mechanical noise SD (N m); not from the paper (see above).", type: number, minimum: 0, default: 0.2}
+                  n1: {description: "Sensory noise SD (rad); not from the paper (see above). At most 0.1 rad: the lean of quiet standing stays under about 0.05 rad (3 degrees), so a sensory noise of 0.1 rad or more is no sense of standing but a slip of units (5 mrad written as 5).", type: number, minimum: 0, maximum: 0.1, default: 0.005}
+                  n2: {description: "Motor noise SD (N m); not from the paper (see above). At most 100 N m: the ankle torque of quiet standing varies by a few N m about its mean (m g h times a lean of a few hundredths of a radian), and 100 N m is most of the plantarflexors' whole range (a slip of 10^3, mN m given as N m).", type: number, minimum: 0, maximum: 100.0, default: 4.5}
+                  n3: {description: "Neuro-mechanical noise SD (N m); not from the paper (see above). At most 100 N m (as n2: the torque of quiet standing varies by a few N m).", type: number, minimum: 0, maximum: 100.0, default: 0.2}
           run:
             description: Simulation length and step (Section 2.2.2).
             type: object
@@ -766,8 +766,12 @@ properties:
                   half the length of a 0.25-m foot (foot length is 0.152 of body height,
                   Drillis, Contini and Bluestein 1964, Artificial Limbs 8:44-66; 0.25 m
                   for the 1.65-m adult of the pendulums): the most lenient case, with the
-                  mean COP at mid-foot; not from the paper.
-                $ref: "#/$defs/positive_number"
+                  mean COP at mid-foot; not from the paper. At most 1 m: no foot is a
+                  metre long, so a larger value is millimetres or centimetres given as
+                  metres (125 for 0.125 m).
+                type: number
+                exclusiveMinimum: 0
+                maximum: 1.0
                 default: 0.125
               exclude:
                 description: >
@@ -971,7 +975,11 @@ properties:
           the laser noise is as large relative to the sway); white torque noise makes
           the COP a white noise of several centimetres per second, which no person
           sways with: the design is the estimators' best case, not a model of sway.
-        $ref: "#/$defs/positive_number"
+          At most 1000 N m per sample: above, a single sample's torque noise exceeds
+          the ankle's whole range (about 150 N m) many times over, a slip of units.
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1000.0
         default: 15.0
       sensors:
         description: >

@@ -89,21 +89,18 @@ def _no_repeated_levels(cfg: Mapping[str, Any], workdir: Path) -> Iterator[str]:
         if repeated:
             yield f"config key '{key}' repeats {repeated}: each level must appear once"
     tcs = sim["noise"]["time_constants"]
-    if sim["noise"]["design"] == "factorial":
-        for source in ("n1", "n2", "n3"):
-            repeated = _repeats(list(tcs[source]))
-            if repeated:
-                yield (
-                    f"config key 'masani2014.simulation.noise.time_constants.{source}' repeats "
-                    f"{repeated}: the factorial design would simulate those settings twice"
-                )
-    elif len(tcs["n1"]) == len(tcs["n2"]) == len(tcs["n3"]):
-        settings = list(zip(tcs["n1"], tcs["n2"], tcs["n3"], strict=True))
-        repeated = _repeats(settings)
+    design = sim["noise"]["design"]
+    for source in ("n1", "n2", "n3"):  # as the plan refuses them, in either design
+        repeated = _repeats(list(tcs[source]))
         if repeated:
+            twice = (
+                "the factorial design would simulate those settings twice"
+                if design == "factorial"
+                else "each level of a noise must appear once (in the 'levels' design too)"
+            )
             yield (
-                "config key 'masani2014.simulation.noise.time_constants' repeats the level(s) "
-                f"{repeated} (n1, n2, n3): the 'levels' design would simulate them twice"
+                f"config key 'masani2014.simulation.noise.time_constants.{source}' repeats "
+                f"{repeated}: {twice}"
             )
     bodies = [(p["h"], p["m"], p["inertia"]) for p in sim["pendulums"]]
     if _repeats(bodies):

@@ -169,6 +169,40 @@ def _masani_trial_lengths(cfg: Mapping[str, Any], workdir: Path) -> Iterator[str
         )
 
 
+def _masani_lab_rate(cfg: Mapping[str, Any], workdir: Path) -> Iterator[str]:
+    """Check that the delay is a whole number of the lab's samples."""
+    fs, tau = cfg["masani2014"]["experiment"]["protocol"]["fs"], cfg["loop"]["tau"]
+    steps = tau * fs
+    if abs(steps - round(steps)) > 1e-6 or round(steps) < 1:
+        yield (
+            f"config key 'masani2014.experiment.protocol.fs' is {fs} Hz, but the delay "
+            f"'loop.tau' = {tau} s must be a whole number of its samples (tau fs = "
+            f"{steps:.6g}): give a rate that is a multiple of {1 / tau:g} Hz"
+        )
+
+
+HBEDB_TRIAL_S = 60.0
+"""Length of every HBEDB trial (s): the database's protocol records 60 s per trial
+(Santos & Duarte 2016; the files of the shipped sample)."""
+
+
+def _hbedb_trial_lengths(cfg: Mapping[str, Any], workdir: Path) -> Iterator[str]:
+    """Check that the HBEDB's discarded ends leave min_duration_s of every 60-s trial."""
+    hbedb = cfg.get("realdata", {}).get("hbedb")
+    if not hbedb:
+        return
+    analysis = hbedb["analysis"]
+    discard, shortest = analysis["discard_s"], analysis["min_duration_s"]
+    if 2 * discard + shortest > HBEDB_TRIAL_S:
+        yield (
+            f"config key 'realdata.hbedb.analysis.discard_s' is {discard} s at each end: "
+            f"with 'realdata.hbedb.analysis.min_duration_s' = {shortest} s, a trial needs "
+            f"2 x {discard} + {shortest} = {2 * discard + shortest:g} s, longer than the "
+            f"HBEDB's {HBEDB_TRIAL_S:g}-s trials (discard_s at most "
+            f"{(HBEDB_TRIAL_S - shortest) / 2:g} s)"
+        )
+
+
 MASANI_SIMULATION_CHECKS: list[Callable[[Mapping[str, Any], Path], Iterator[str]]] = [
     _masani_delay_steps,
     _masani_noise_design,
@@ -177,5 +211,7 @@ MASANI_SIMULATION_CHECKS: list[Callable[[Mapping[str, Any], Path], Iterator[str]
     _masani_examples,
     _masani_cohort,
     _masani_trial_lengths,
+    _masani_lab_rate,
+    _hbedb_trial_lengths,
 ]
 """The checks of this module, in the order they run."""
