@@ -429,9 +429,9 @@ properties:
               properties:
                 n: {type: integer, minimum: 1}
                 n_female: {type: integer, minimum: 0}
-                age: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
-                height_cm: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
-                weight_kg: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
+                age: {description: "[mean, SD] (years); each at most 130, as bounds.age (a slip of units above).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 130.0}}
+                height_cm: {description: "[mean, SD] (cm); each at most 280, as bounds.height_cm (mm given as cm above).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 280.0}}
+                weight_kg: {description: "[mean, SD] (kg); each at most 700, as bounds.weight_kg (g given as kg above).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 700.0}}
                 gains:
                   type: object
                   additionalProperties: false
@@ -463,9 +463,9 @@ properties:
             additionalProperties: false
             required: [age, height_cm, weight_kg]
             properties:
-              age: {description: "Age bounds (years); not from the paper (adults).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [18.0, 100.0]}
-              height_cm: {description: "Height bounds (cm); not from the paper (no adult is outside).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [120.0, 220.0]}
-              weight_kg: {description: "Weight bounds (kg); not from the paper (no adult is outside).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [30.0, 200.0]}
+              age: {description: "Age bounds (years); not from the paper (adults). At most 130 years (the oldest person on record lived 122): a larger bound is a slip of units.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 130.0}, default: [18.0, 100.0]}
+              height_cm: {description: "Height bounds (cm); not from the paper (no adult is outside). At most 280 cm (the tallest person on record, 272 cm): larger is millimetres given as cm.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 280.0}, default: [120.0, 220.0]}
+              weight_kg: {description: "Weight bounds (kg); not from the paper (no adult is outside). At most 700 kg (the heaviest person on record, about 635 kg): larger is grams given as kg.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 700.0}, default: [30.0, 200.0]}
             default: {age: [18.0, 100.0], height_cm: [120.0, 220.0], weight_kg: [30.0, 200.0]}
           body:
             description: The synthetic subjects' true bodies (not from the paper).
@@ -494,9 +494,9 @@ properties:
                 additionalProperties: false
                 required: [m, h, k]
                 properties:
-                  m: {description: "SD of the true/estimated moving mass ratio; not from the paper.", type: number, minimum: 0, default: 0.01}
-                  h: {description: "SD of the true/estimated COM height ratio; not from the paper.", type: number, minimum: 0, default: 0.02}
-                  k: {description: "SD of the true/estimated shape factor ratio; not from the paper.", type: number, minimum: 0, default: 0.05}
+                  m: {description: "SD of the true/estimated moving mass ratio; not from the paper. At most 0.5 (a 50 % deviation: larger is a percentage given as a fraction).", type: number, minimum: 0, maximum: 0.5, default: 0.01}
+                  h: {description: "SD of the true/estimated COM height ratio; not from the paper. At most 0.5 (a 50 % deviation: larger is a percentage given as a fraction).", type: number, minimum: 0, maximum: 0.5, default: 0.02}
+                  k: {description: "SD of the true/estimated shape factor ratio; not from the paper. At most 0.5 (a 50 % deviation: larger is a percentage given as a fraction).", type: number, minimum: 0, maximum: 0.5, default: 0.05}
           noise_time_constants:
             description: The time constants (s) of n1, n2, n3 for the cohort, the middle level of Appendix 2; not from the paper's experiment.
             type: array
@@ -525,7 +525,7 @@ properties:
             required: [cop_ap, f_ap, laser_d]
             properties:
               cop_ap: {description: "COP noise SD (m); not from the paper (see above); at most 0.01 m (above, a unit slip: um or mm given as m).", type: number, minimum: 0, maximum: 0.01, default: 5.0e-5}
-              f_ap: {description: "Horizontal force noise SD (N); not from the paper (see above).", type: number, minimum: 0, default: 0.02}
+              f_ap: {description: "Horizontal force noise SD (N); not from the paper (see above). At most 10 N: a lab force plate resolves well under 1 N, so larger is mN given as N.", type: number, minimum: 0, maximum: 10.0, default: 0.02}
               laser_d: {description: "Laser displacement noise SD (m); not from the paper (see above); at most 0.01 m (above, a unit slip).", type: number, minimum: 0, maximum: 0.01, default: 1.0e-5}
           analysis:
             description: The analysis of Section 2.1.3.
@@ -550,13 +550,13 @@ properties:
             additionalProperties: false
             required: [age_years, height_m, mass_kg, laser_height_fraction, cop_range_m, laser_range_m, f_ap_per_weight_max]
             properties:
-              age_years: {description: "Subjects' age (years); not from the paper.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [3.0, 110.0]}
-              height_m: {description: "Subjects' height (m): a height in cm is refused; not from the paper.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [1.0, 2.3]}
-              mass_kg: {description: "Subjects' mass (kg): a mass in grams is refused; not from the paper.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [20.0, 250.0]}
-              laser_height_fraction: {description: "Laser height above the ankle as a fraction of body height: the beam must hit the body, below the head; not from the paper (L3 is about 0.59).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [0.2, 0.9]}
-              cop_range_m: {description: "Range (max - min) of a trial's COP (m): above the maximum the positions are not in metres or the subject stepped; below the minimum the channel is dead; not from the paper (the base of support).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [1.0e-5, 0.2]}
-              laser_range_m: {description: "Range (max - min) of a trial's laser displacement (m), as cop_range_m; not from the paper.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [1.0e-6, 0.2]}
-              f_ap_per_weight_max: {description: "Largest |f_ap| / (M g) in a trial; not from the paper (quiet standing stays near 0.01).", $ref: "#/$defs/positive_number", default: 0.1}
+              age_years: {description: "Subjects' age (years); not from the paper. At most 130 years (the oldest person on record lived 122): a larger bound is a slip of units.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 130.0}, default: [3.0, 110.0]}
+              height_m: {description: "Subjects' height (m): a height in cm is refused; not from the paper. At most 3 m (the tallest person on record, 2.72 m): larger is a height in cm or mm.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 3.0}, default: [1.0, 2.3]}
+              mass_kg: {description: "Subjects' mass (kg): a mass in grams is refused; not from the paper. At most 700 kg (the heaviest person on record, about 635 kg): larger is grams given as kg.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 700.0}, default: [20.0, 250.0]}
+              laser_height_fraction: {description: "Laser height above the ankle as a fraction of body height: the beam must hit the body, below the head; not from the paper (L3 is about 0.59). At most 1 (a fraction of body height).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 1.0}, default: [0.2, 0.9]}
+              cop_range_m: {description: "Range (max - min) of a trial's COP (m): above the maximum the positions are not in metres or the subject stepped; below the minimum the channel is dead; not from the paper (the base of support). At most 1 m: no base of support is a metre long, so larger is mm given as m.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 1.0}, default: [1.0e-5, 0.2]}
+              laser_range_m: {description: "Range (max - min) of a trial's laser displacement (m), as cop_range_m; not from the paper. At most 1 m (as cop_range_m).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 1.0}, default: [1.0e-6, 0.2]}
+              f_ap_per_weight_max: {description: "Largest |f_ap| / (M g) in a trial; not from the paper (quiet standing stays near 0.01). At most 1: a horizontal force above body weight is no quiet standing (a force in N given per weight, or a slip).", type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.1}
           plot:
             description: This study's figure style, overriding the top-level plot block (optional; not from the paper).
             type: object
@@ -878,12 +878,12 @@ properties:
             additionalProperties: false
             required: [age_years, height_m, mass_kg, cop_range_m, f_ap_per_weight_max, f_z_per_weight]
             properties:
-              age_years: {description: "Subjects' age (years); not from the paper.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [3.0, 110.0]}
-              height_m: {description: "Subjects' height (m); not from the paper.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [1.0, 2.3]}
-              mass_kg: {description: "Subjects' mass (kg); not from the paper.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [20.0, 250.0]}
-              cop_range_m: {description: "Range of a trial's AP COP (m); not from the paper (the base of support).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [1.0e-5, 0.2]}
-              f_ap_per_weight_max: {description: "Largest |f_ap| / (M g); not from the paper (quiet standing: about 0.01; the plate's offset included).", $ref: "#/$defs/positive_number", default: 0.1}
-              f_z_per_weight: {description: "Range of f_z / (M g) (the vertical force per body weight); not from the paper: below 0.5 the subject stepped off, and a foam pad weighs a few kg.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [0.5, 1.5]}
+              age_years: {description: "Subjects' age (years); not from the paper. At most 130 years (the oldest person on record lived 122): a larger bound is a slip of units.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 130.0}, default: [3.0, 110.0]}
+              height_m: {description: "Subjects' height (m); not from the paper. At most 3 m (the tallest person on record, 2.72 m): larger is a height in cm or mm.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 3.0}, default: [1.0, 2.3]}
+              mass_kg: {description: "Subjects' mass (kg); not from the paper. At most 700 kg (the heaviest person on record, about 635 kg): larger is grams given as kg.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 700.0}, default: [20.0, 250.0]}
+              cop_range_m: {description: "Range of a trial's AP COP (m); not from the paper (the base of support). At most 1 m: no base of support is a metre long, so larger is mm given as m.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 1.0}, default: [1.0e-5, 0.2]}
+              f_ap_per_weight_max: {description: "Largest |f_ap| / (M g); not from the paper (quiet standing: about 0.01; the plate's offset included). At most 1: a horizontal force above body weight is no quiet standing.", type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.1}
+              f_z_per_weight: {description: "Range of f_z / (M g) (the vertical force per body weight); not from the paper: below 0.5 the subject stepped off, and a foam pad weighs a few kg. At most 10: ten body weights on the plate is no standing subject (a mass in g, or a force in N given per weight).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 10.0}, default: [0.5, 1.5]}
           chunks: {description: "Jobs the trials are measured in (a workflow knob, not from the paper; results do not depend on it).", type: integer, minimum: 1, maximum: 100, default: 2}
           plot:
             description: This study's figure style, overriding the top-level plot block (optional; not from the paper).

@@ -9,6 +9,7 @@ those it cannot express.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -88,6 +89,8 @@ def schema_errors(config: Mapping[str, Any], schema: Mapping[str, Any]) -> list[
     >>> schema = {"type": "object", "properties": {"n": {"type": "integer", "minimum": 1}}}
     >>> schema_errors({"n": 0}, schema)
     ["config key 'n': 0 is less than the minimum of 1"]
+    >>> schema_errors({"n": float("inf")}, {"properties": {"n": {"maximum": 10}}})
+    ["config key 'n': inf is not finite: every number must be finite"]
     """
     import jsonschema
 
@@ -96,7 +99,12 @@ def schema_errors(config: Mapping[str, Any], schema: Mapping[str, Any]) -> list[
         key=lambda e: [str(p) for p in e.absolute_path],
     )
     return [
-        f"config key '{'.'.join(str(p) for p in e.absolute_path) or '<top level>'}': {e.message}"
+        f"config key '{'.'.join(str(p) for p in e.absolute_path) or '<top level>'}': "
+        + (
+            f"{e.instance} is not finite: every number must be finite"
+            if isinstance(e.instance, float) and not math.isfinite(e.instance)
+            else e.message
+        )
         for e in errors
     ]
 
