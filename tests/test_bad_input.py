@@ -200,6 +200,17 @@ def test_class5_hbedb_discard_is_checked_against_its_60_s_trials():
     assert _problems(_edit("realdata.hbedb.analysis.discard_s", 25.0)) == []
 
 
+def test_class5_masani_discard_is_checked_against_the_synthetic_trials():
+    cfg = _edit("masani2014.experiment.protocol.duration", 10.5)
+    cfg["masani2014"]["experiment"]["analysis"]["discard_s"] = 4.9
+    assert _problems(cfg) == [
+        "config key 'masani2014.experiment.analysis.discard_s' is 4.9 s at each end: with "
+        "'masani2014.experiment.analysis.min_duration_s' = 10.0 s, a trial needs 19.8 s, "
+        "longer than the synthetic trials of 'masani2014.experiment.protocol.duration' = "
+        "10.5 s"
+    ]
+
+
 def test_class5_the_lab_rate_must_hold_the_delay_in_whole_samples():
     cfg = _edit("masani2014.experiment.protocol.fs", 1010.0)
     cfg["realdata"]["com_validation"]["rates"] = [1010.0, 101.0]

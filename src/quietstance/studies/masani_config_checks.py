@@ -167,6 +167,17 @@ def _masani_trial_lengths(cfg: Mapping[str, Any], workdir: Path) -> Iterator[str
             f"'masani2014.experiment.analysis.min_duration_s' = {analysis['min_duration_s']} s: "
             "the analysis would refuse every synthetic trial"
         )
+    elif exp["source"] == "synthetic":
+        need = 2 * analysis["discard_s"] + analysis["min_duration_s"]
+        if need > exp["protocol"]["duration"]:
+            yield (
+                f"config key 'masani2014.experiment.analysis.discard_s' is "
+                f"{analysis['discard_s']} s at each end: with "
+                f"'masani2014.experiment.analysis.min_duration_s' = "
+                f"{analysis['min_duration_s']} s, a trial needs {need:g} s, longer than the "
+                f"synthetic trials of 'masani2014.experiment.protocol.duration' = "
+                f"{exp['protocol']['duration']} s"
+            )
 
 
 def _masani_lab_rate(cfg: Mapping[str, Any], workdir: Path) -> Iterator[str]:
