@@ -87,9 +87,9 @@ properties:
             default:
               case1: {q_diag: [1.0, 1.0, 1.0, 1.0], r_diag: [5.0, 0.2]}
               case2: {q_diag: [1.0, 1.0, 1.0, 1.0], r_diag: [300000.0, 3333333.3333333335]}
-          sigma_e: {description: "Sensory noise SDs sigma_e (rad, rad/s), Table 2: [0.01, 0.03]; the default grid has 5 values, each once.", type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 0}, default: [0.01, 0.015, 0.02, 0.025, 0.03]}
-          sigma_eta: {description: "Motor noise SD sigma_eta (N m), Table 2.", type: number, minimum: 0, default: 0.01}
-          sigma_v: {description: "Measurement noise SDs sigma_v (rad, rad/s), Table 2: [0.001, 0.005]; the default grid has 5 values, each once.", type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 0}, default: [0.001, 0.002, 0.003, 0.004, 0.005]}
+          sigma_e: {description: "Sensory noise SDs sigma_e (rad, rad/s), Table 2: [0.01, 0.03]; the default grid has 5 values, each once. At most 1 (a radian of sensory noise, 30 times Table 2's largest and more than any standing lean: a slip of 10^3, mrad given as rad).", type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 0, maximum: 1.0}, default: [0.01, 0.015, 0.02, 0.025, 0.03]}
+          sigma_eta: {description: "Motor noise SD sigma_eta (N m), Table 2. At most 100 N m (the ankle torque of quiet standing varies by a few N m, and 100 N m is 10^4 times Table 2's 0.01: a slip of units).", type: number, minimum: 0, maximum: 100.0, default: 0.01}
+          sigma_v: {description: "Measurement noise SDs sigma_v (rad, rad/s), Table 2: [0.001, 0.005]; the default grid has 5 values, each once. At most 0.1 (a goniometer or camera reading 6 degrees of noise measures no sway of quiet standing, whose lean is under 0.05 rad: a slip of 10^3).", type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 0, maximum: 0.1}, default: [0.001, 0.002, 0.003, 0.004, 0.005]}
           n_trials: {description: "Trials per estimate n_T (\"Simulation Setup\": 5).", $ref: "#/$defs/positive_int", default: 5}
           duration: {description: "Trial length (s) (\"Simulation Setup\": 90 s).", $ref: "#/$defs/positive_number", default: 90.0}
           dt: {description: "Semi-implicit Euler step and sampling interval (s) (\"Simulation Setup\": 0.01 s).", $ref: "#/$defs/positive_number", default: 0.01}
@@ -429,9 +429,9 @@ properties:
               properties:
                 n: {type: integer, minimum: 1}
                 n_female: {type: integer, minimum: 0}
-                age: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
-                height_cm: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
-                weight_kg: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
+                age: {description: "[mean, SD] (years); each at most 130, as bounds.age (a slip of units above).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 130.0}}
+                height_cm: {description: "[mean, SD] (cm); each at most 280, as bounds.height_cm (mm given as cm above).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 280.0}}
+                weight_kg: {description: "[mean, SD] (kg); each at most 700, as bounds.weight_kg (g given as kg above).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 700.0}}
                 gains:
                   type: object
                   additionalProperties: false
@@ -447,9 +447,9 @@ properties:
                   additionalProperties: false
                   required: [n1, n2, n3]
                   properties:
-                    n1: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
-                    n2: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
-                    n3: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
+                    n1: {description: "[median (rad), log-SD] of the subjects' sensory noise SD; the median at most 0.1 rad (as masani2014.simulation.noise.sd.n1), the log-SD at most 2 (a factor e^2 = 7 per SD).", type: array, minItems: 2, maxItems: 2, prefixItems: [{type: number, minimum: 0, maximum: 0.1}, {type: number, minimum: 0, maximum: 2.0}]}
+                    n2: {description: "[median (N m), log-SD] of the subjects' motor noise SD; the median at most 100 N m (as masani2014.simulation.noise.sd.n2), the log-SD at most 2.", type: array, minItems: 2, maxItems: 2, prefixItems: [{type: number, minimum: 0, maximum: 100.0}, {type: number, minimum: 0, maximum: 2.0}]}
+                    n3: {description: "[median (N m), log-SD] of the subjects' neuro-mechanical noise SD; the median at most 100 N m (as masani2014.simulation.noise.sd.n3), the log-SD at most 2.", type: array, minItems: 2, maxItems: 2, prefixItems: [{type: number, minimum: 0, maximum: 100.0}, {type: number, minimum: 0, maximum: 2.0}]}
           bounds:
             description: >
               The range within which the synthetic cohort's age (years), height (cm) and
@@ -463,9 +463,9 @@ properties:
             additionalProperties: false
             required: [age, height_cm, weight_kg]
             properties:
-              age: {description: "Age bounds (years); not from the paper (adults).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [18.0, 100.0]}
-              height_cm: {description: "Height bounds (cm); not from the paper (no adult is outside).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [120.0, 220.0]}
-              weight_kg: {description: "Weight bounds (kg); not from the paper (no adult is outside).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [30.0, 200.0]}
+              age: {description: "Age bounds (years); not from the paper (adults). At most 130 years (the oldest person on record lived 122): a larger bound is a slip of units.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 130.0}, default: [18.0, 100.0]}
+              height_cm: {description: "Height bounds (cm); not from the paper (no adult is outside). At most 280 cm (the tallest person on record, 272 cm): larger is millimetres given as cm.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 280.0}, default: [120.0, 220.0]}
+              weight_kg: {description: "Weight bounds (kg); not from the paper (no adult is outside). At most 700 kg (the heaviest person on record, about 635 kg): larger is grams given as kg.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 700.0}, default: [30.0, 200.0]}
             default: {age: [18.0, 100.0], height_cm: [120.0, 220.0], weight_kg: [30.0, 200.0]}
           body:
             description: The synthetic subjects' true bodies (not from the paper).
@@ -494,9 +494,9 @@ properties:
                 additionalProperties: false
                 required: [m, h, k]
                 properties:
-                  m: {description: "SD of the true/estimated moving mass ratio; not from the paper.", type: number, minimum: 0, default: 0.01}
-                  h: {description: "SD of the true/estimated COM height ratio; not from the paper.", type: number, minimum: 0, default: 0.02}
-                  k: {description: "SD of the true/estimated shape factor ratio; not from the paper.", type: number, minimum: 0, default: 0.05}
+                  m: {description: "SD of the true/estimated moving mass ratio; not from the paper. At most 0.5 (a 50 % deviation: larger is a percentage given as a fraction).", type: number, minimum: 0, maximum: 0.5, default: 0.01}
+                  h: {description: "SD of the true/estimated COM height ratio; not from the paper. At most 0.5 (a 50 % deviation: larger is a percentage given as a fraction).", type: number, minimum: 0, maximum: 0.5, default: 0.02}
+                  k: {description: "SD of the true/estimated shape factor ratio; not from the paper. At most 0.5 (a 50 % deviation: larger is a percentage given as a fraction).", type: number, minimum: 0, maximum: 0.5, default: 0.05}
           noise_time_constants:
             description: The time constants (s) of n1, n2, n3 for the cohort, the middle level of Appendix 2; not from the paper's experiment.
             type: array
@@ -525,7 +525,7 @@ properties:
             required: [cop_ap, f_ap, laser_d]
             properties:
               cop_ap: {description: "COP noise SD (m); not from the paper (see above); at most 0.01 m (above, a unit slip: um or mm given as m).", type: number, minimum: 0, maximum: 0.01, default: 5.0e-5}
-              f_ap: {description: "Horizontal force noise SD (N); not from the paper (see above).", type: number, minimum: 0, default: 0.02}
+              f_ap: {description: "Horizontal force noise SD (N); not from the paper (see above). At most 10 N: a lab force plate resolves well under 1 N, so larger is mN given as N.", type: number, minimum: 0, maximum: 10.0, default: 0.02}
               laser_d: {description: "Laser displacement noise SD (m); not from the paper (see above); at most 0.01 m (above, a unit slip).", type: number, minimum: 0, maximum: 0.01, default: 1.0e-5}
           analysis:
             description: The analysis of Section 2.1.3.
@@ -550,13 +550,13 @@ properties:
             additionalProperties: false
             required: [age_years, height_m, mass_kg, laser_height_fraction, cop_range_m, laser_range_m, f_ap_per_weight_max]
             properties:
-              age_years: {description: "Subjects' age (years); not from the paper.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [3.0, 110.0]}
-              height_m: {description: "Subjects' height (m): a height in cm is refused; not from the paper.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [1.0, 2.3]}
-              mass_kg: {description: "Subjects' mass (kg): a mass in grams is refused; not from the paper.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [20.0, 250.0]}
-              laser_height_fraction: {description: "Laser height above the ankle as a fraction of body height: the beam must hit the body, below the head; not from the paper (L3 is about 0.59).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [0.2, 0.9]}
-              cop_range_m: {description: "Range (max - min) of a trial's COP (m): above the maximum the positions are not in metres or the subject stepped; below the minimum the channel is dead; not from the paper (the base of support).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [1.0e-5, 0.2]}
-              laser_range_m: {description: "Range (max - min) of a trial's laser displacement (m), as cop_range_m; not from the paper.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [1.0e-6, 0.2]}
-              f_ap_per_weight_max: {description: "Largest |f_ap| / (M g) in a trial; not from the paper (quiet standing stays near 0.01).", $ref: "#/$defs/positive_number", default: 0.1}
+              age_years: {description: "Subjects' age (years); not from the paper. At most 130 years (the oldest person on record lived 122): a larger bound is a slip of units.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 130.0}, default: [3.0, 110.0]}
+              height_m: {description: "Subjects' height (m): a height in cm is refused; not from the paper. At most 3 m (the tallest person on record, 2.72 m): larger is a height in cm or mm.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 3.0}, default: [1.0, 2.3]}
+              mass_kg: {description: "Subjects' mass (kg): a mass in grams is refused; not from the paper. At most 700 kg (the heaviest person on record, about 635 kg): larger is grams given as kg.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 700.0}, default: [20.0, 250.0]}
+              laser_height_fraction: {description: "Laser height above the ankle as a fraction of body height: the beam must hit the body, below the head; not from the paper (L3 is about 0.59). At most 1 (a fraction of body height).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 1.0}, default: [0.2, 0.9]}
+              cop_range_m: {description: "Range (max - min) of a trial's COP (m): above the maximum the positions are not in metres or the subject stepped; below the minimum the channel is dead; not from the paper (the base of support). At most 1 m: no base of support is a metre long, so larger is mm given as m.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 1.0}, default: [1.0e-5, 0.2]}
+              laser_range_m: {description: "Range (max - min) of a trial's laser displacement (m), as cop_range_m; not from the paper. At most 1 m (as cop_range_m).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 1.0}, default: [1.0e-6, 0.2]}
+              f_ap_per_weight_max: {description: "Largest |f_ap| / (M g) in a trial; not from the paper (quiet standing stays near 0.01). At most 1: a horizontal force above body weight is no quiet standing (a force in N given per weight, or a slip).", type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.1}
           plot:
             description: This study's figure style, overriding the top-level plot block (optional; not from the paper).
             type: object
@@ -656,9 +656,9 @@ properties:
                 additionalProperties: false
                 required: [n1, n2, n3]
                 properties:
-                  n1: {description: "Sensory noise SD (rad); not from the paper (see above).", type: number, minimum: 0, default: 0.005}
-                  n2: {description: "Motor noise SD (N m); not from the paper (see above).", type: number, minimum: 0, default: 4.5}
-                  n3: {description: "Neuro-mechanical noise SD (N m); not from the paper (see above).", type: number, minimum: 0, default: 0.2}
+                  n1: {description: "Sensory noise SD (rad); not from the paper (see above). At most 0.1 rad: the lean of quiet standing stays under about 0.05 rad (3 degrees), so a sensory noise of 0.1 rad or more is no sense of standing but a slip of units (5 mrad written as 5).", type: number, minimum: 0, maximum: 0.1, default: 0.005}
+                  n2: {description: "Motor noise SD (N m); not from the paper (see above). At most 100 N m: the ankle torque of quiet standing varies by a few N m about its mean (m g h times a lean of a few hundredths of a radian), and 100 N m is most of the plantarflexors' whole range (a slip of 10^3, mN m given as N m).", type: number, minimum: 0, maximum: 100.0, default: 4.5}
+                  n3: {description: "Neuro-mechanical noise SD (N m); not from the paper (see above). At most 100 N m (as n2: the torque of quiet standing varies by a few N m).", type: number, minimum: 0, maximum: 100.0, default: 0.2}
           run:
             description: Simulation length and step (Section 2.2.2).
             type: object
@@ -766,8 +766,12 @@ properties:
                   half the length of a 0.25-m foot (foot length is 0.152 of body height,
                   Drillis, Contini and Bluestein 1964, Artificial Limbs 8:44-66; 0.25 m
                   for the 1.65-m adult of the pendulums): the most lenient case, with the
-                  mean COP at mid-foot; not from the paper.
-                $ref: "#/$defs/positive_number"
+                  mean COP at mid-foot; not from the paper. At most 1 m: no foot is a
+                  metre long, so a larger value is millimetres or centimetres given as
+                  metres (125 for 0.125 m).
+                type: number
+                exclusiveMinimum: 0
+                maximum: 1.0
                 default: 0.125
               exclude:
                 description: >
@@ -874,12 +878,12 @@ properties:
             additionalProperties: false
             required: [age_years, height_m, mass_kg, cop_range_m, f_ap_per_weight_max, f_z_per_weight]
             properties:
-              age_years: {description: "Subjects' age (years); not from the paper.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [3.0, 110.0]}
-              height_m: {description: "Subjects' height (m); not from the paper.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [1.0, 2.3]}
-              mass_kg: {description: "Subjects' mass (kg); not from the paper.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [20.0, 250.0]}
-              cop_range_m: {description: "Range of a trial's AP COP (m); not from the paper (the base of support).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [1.0e-5, 0.2]}
-              f_ap_per_weight_max: {description: "Largest |f_ap| / (M g); not from the paper (quiet standing: about 0.01; the plate's offset included).", $ref: "#/$defs/positive_number", default: 0.1}
-              f_z_per_weight: {description: "Range of f_z / (M g) (the vertical force per body weight); not from the paper: below 0.5 the subject stepped off, and a foam pad weighs a few kg.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, default: [0.5, 1.5]}
+              age_years: {description: "Subjects' age (years); not from the paper. At most 130 years (the oldest person on record lived 122): a larger bound is a slip of units.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 130.0}, default: [3.0, 110.0]}
+              height_m: {description: "Subjects' height (m); not from the paper. At most 3 m (the tallest person on record, 2.72 m): larger is a height in cm or mm.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 3.0}, default: [1.0, 2.3]}
+              mass_kg: {description: "Subjects' mass (kg); not from the paper. At most 700 kg (the heaviest person on record, about 635 kg): larger is grams given as kg.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 700.0}, default: [20.0, 250.0]}
+              cop_range_m: {description: "Range of a trial's AP COP (m); not from the paper (the base of support). At most 1 m: no base of support is a metre long, so larger is mm given as m.", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 1.0}, default: [1.0e-5, 0.2]}
+              f_ap_per_weight_max: {description: "Largest |f_ap| / (M g); not from the paper (quiet standing: about 0.01; the plate's offset included). At most 1: a horizontal force above body weight is no quiet standing.", type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.1}
+              f_z_per_weight: {description: "Range of f_z / (M g) (the vertical force per body weight); not from the paper: below 0.5 the subject stepped off, and a foam pad weighs a few kg. At most 10: ten body weights on the plate is no standing subject (a mass in g, or a force in N given per weight).", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 10.0}, default: [0.5, 1.5]}
           chunks: {description: "Jobs the trials are measured in (a workflow knob, not from the paper; results do not depend on it).", type: integer, minimum: 1, maximum: 100, default: 2}
           plot:
             description: This study's figure style, overriding the top-level plot block (optional; not from the paper).
@@ -971,7 +975,11 @@ properties:
           the laser noise is as large relative to the sway); white torque noise makes
           the COP a white noise of several centimetres per second, which no person
           sways with: the design is the estimators' best case, not a model of sway.
-        $ref: "#/$defs/positive_number"
+          At most 1000 N m per sample: above, a single sample's torque noise exceeds
+          the ankle's whole range (about 150 N m) many times over, a slip of units.
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1000.0
         default: 15.0
       sensors:
         description: >
