@@ -12,12 +12,11 @@ from snakemake_runs import REPO, make_workdir, small_config, snakemake
 from quietstance.studies.config import (
     ConfigError,
     check_config,
-    coerce_overrides,
-    duplicate_keys,
     plain,
     schema_errors,
     validate,
 )
+from quietstance.studies.config_sources import coerce_overrides, duplicate_keys
 from quietstance.studies.lee2021.settings import DipCaseSettings, ScalarSettings
 from quietstance.studies.masani2014.settings import (
     LoopSettings,

@@ -16,13 +16,8 @@ sys.path.insert(0, os.path.join(workflow.basedir, "src"))
 
 from quietstance.recordings import RecordingError, trial_files
 from quietstance.recordings.hbedb import open_hbedb
-from quietstance.studies.config import (
-    ConfigError,
-    coerce_overrides,
-    duplicate_keys,
-    plain,
-    validate,
-)
+from quietstance.studies.config import ConfigError, plain, validate
+from quietstance.studies.config_sources import coerce_overrides, duplicate_keys
 from quietstance.studies.lee2021.settings import DipCaseSettings, ScalarSettings
 from quietstance.studies.masani2014.simulation.map_claims import (
     MAP_CLAIMS as NOISE_MAP_CLAIM_IDS,
