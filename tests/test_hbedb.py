@@ -255,3 +255,54 @@ def test_a_trial_is_read_in_the_recording_format(db):
     raw = _raw(db.trials["path"][0])
     np.testing.assert_allclose(trial["cop_ap"], raw["COPx[cm]"] / 100)
     np.testing.assert_allclose(trial["f_ap"], -raw["Fx[N]"])
+
+
+# --------------------------------------- class 1: every channel range- and unit-checked
+
+MOMENTS = ["Mx[Nm]", "My[Nm]", "Mz[Nm]"]
+FORCES = ["Fx[N]", "Fy[N]", "Fz[N]"]
+CLASS1 = {
+    "copy-1000x": (lambda t: t.assign(**{"COPy[cm]": 1000 * t["COPy[cm]"]}), "'cop_ml' spans"),
+    "cop-in-m": (
+        lambda t: t.assign(**{c: t[c] / 100 for c in ("COPx[cm]", "COPy[cm]")}),
+        "the COP in m rather than cm",
+    ),
+    "cop-in-mm": (lambda t: t.assign(**{"COPy[cm]": 10 * t["COPy[cm]"]}), "COP in mm rather"),
+    "forces-in-kgf": (
+        lambda t: t.assign(**{c: t[c] / 9.81 for c in FORCES + MOMENTS}),
+        "forces in kgf rather than N",
+    ),
+    "f_ml-too-large": (lambda t: t.assign(**{"Fy[N]": t["Fy[N]"] + 100}), "column 'f_ml' reaches"),
+    **{
+        f"dead-{col}": (lambda t, col=col: t.assign(**{col: 1.0}), f"'{col}' is constant")
+        for col in ["Fx[N]", "Fy[N]", "Fz[N]", *MOMENTS]
+    },
+    "dead-COPx": (lambda t: t.assign(**{"COPx[cm]": 1.0}), "'COPx[cm]' is constant"),
+    "dead-COPy": (lambda t: t.assign(**{"COPy[cm]": 1.0}), "'COPy[cm]' is constant"),
+}
+
+
+@pytest.mark.parametrize("case", CLASS1, ids=list(CLASS1))
+def test_class1_every_hbedb_channel_is_range_and_unit_checked(tmp_path, case):
+    folder = _copy_sample(tmp_path)
+    change, words = CLASS1[case]
+    _rewrite(folder / "data/BDS00002.txt.gz", change)
+    with pytest.raises(RecordingError) as err:
+        _measure(folder)
+    assert "BDS00002.txt.gz" in str(err.value) and words in str(err.value), str(err.value)
+
+
+def test_class1_a_mass_in_lb_is_refused_by_the_static_balance(tmp_path):
+    folder = _copy_sample(tmp_path)
+    info = pd.read_csv(folder / "BDSinfo.txt", sep="\t", encoding="latin-1")
+    info.loc[info["Subject"] == 1, "Weight"] *= 2.20462  # 119.5 "kg": inside the mass bound
+    info.to_csv(folder / "BDSinfo.txt", sep="\t", index=False, encoding="latin-1")
+    with pytest.raises(RecordingError, match=r"BDS00001.txt.gz: column 'f_z' .* lb rather than kg"):
+        _measure(folder)
+
+
+def test_class1_the_moments_give_the_cop_on_every_shipped_trial(db):
+    for path in db.trials["path"]:
+        raw = _raw(path)
+        np.testing.assert_allclose(raw["COPx[cm]"] / 100, -raw["My[Nm]"] / raw["Fz[N]"], atol=1e-6)
+        np.testing.assert_allclose(raw["COPy[cm]"] / 100, raw["Mx[Nm]"] / raw["Fz[N]"], atol=1e-6)

@@ -11,6 +11,7 @@ from scipy import stats as sps
 from quietstance.models.body import Anthropometry, anthropometry
 from quietstance.posturography import Differentiator
 from quietstance.recordings import RecordingError, write_recordings
+from quietstance.recordings.checks import check_trial
 from quietstance.screening import screen
 from quietstance.stats import group_tests, regressions
 from quietstance.studies.masani2014.experiment.analysis import analyse_recordings, analyse_trial
@@ -296,3 +297,44 @@ def test_sensor_noise_keeps_its_stream_order_when_channels_are_noise_free():
 def test_a_bad_sensor_noise_sd_is_refused_naming_the_channel(sensors, message):
     with pytest.raises(ValueError, match=message):
         _record(_cohort().iloc[:1], sensors, duration=1.0)
+
+
+# ------------------------------ class 1: every channel of every format is checked
+
+
+def _full_trial(mass: float = 70.0) -> pd.DataFrame:
+    t = np.arange(2000) / 100.0
+    return pd.DataFrame(
+        {
+            "time": t,
+            "cop_ap": 0.01 * np.sin(t),
+            "f_ap": 2 * np.cos(t),
+            "laser_d": 0.01 * np.sin(t - 0.1),
+            "f_z": mass * 9.81 + 5 * np.sin(3 * t),
+            "cop_ml": 0.005 * np.sin(1.3 * t),
+            "f_ml": np.cos(1.3 * t),
+        }
+    )
+
+
+CLASS1_CHANNELS = {
+    "cop_ml-1000x": (lambda t: t.assign(cop_ml=1000 * t["cop_ml"]), "'cop_ml' spans"),
+    "f_ml-too-large": (lambda t: t.assign(f_ml=100 * t["f_ml"]), "'f_ml' reaches"),
+    "forces-in-kgf": (lambda t: t.assign(f_z=t["f_z"] / 9.81), "forces in kgf rather than N"),
+    "mass-in-lb": (lambda t: t, "lb rather than kg"),
+    **{
+        f"dead-{col}": (lambda t, col=col: t.assign(**{col: 1.0}), f"'{col}'")
+        for col in ["cop_ap", "f_ap", "laser_d", "f_z", "cop_ml", "f_ml"]
+    },
+}
+
+
+@pytest.mark.parametrize("case", CLASS1_CHANNELS, ids=list(CLASS1_CHANNELS))
+def test_class1_every_channel_of_the_own_format_is_checked(case):
+    change, words = CLASS1_CHANNELS[case]
+    mass = 70.0 * 2.20462 if case == "mass-in-lb" else 70.0
+    check_trial(_full_trial(), "s1_trial1.csv", None, 10.0, mass=70.0)  # the good trial passes
+    with pytest.raises(RecordingError) as err:
+        check_trial(change(_full_trial()), "s1_trial1.csv", None, 10.0, mass=mass)
+    message = str(err.value)
+    assert message.startswith("s1_trial1.csv: column") and words in message, message

@@ -35,6 +35,13 @@ OPTIONAL_TRIAL_COLUMNS = ["laser_d", "f_z", "cop_ml", "f_ml"]
 
 G = 9.81
 
+UNIT_SLIPS = (
+    (1 / G, "forces in kgf rather than N?"),
+    (0.4536, "the mass in lb rather than kg?"),
+    (0.2248, "forces in lbf rather than N?"),
+)
+"""The mean f_z / (M g) of the unit slips of forces and masses, and what to say."""
+
 
 class RecordingError(ValueError):
     """A recording that the analysis cannot use; the message names the file and column.
@@ -137,6 +144,55 @@ def _range_check(path: Path, col: str, values: np.ndarray, bounds: tuple[float, 
         )
 
 
+def _force_checks(path: Path, values: dict, mass: float, plaus: Plausibility) -> None:
+    """Raise naming the file, column and row if a force is implausible for the body weight.
+
+    Horizontal forces stay within ``f_ap_per_weight_max`` of the weight; ``f_z`` within
+    ``f_z_per_weight`` at every row, and its mean is the weight (static balance), which
+    catches forces in kgf and masses in lb.
+    """
+    weight = mass * G
+    for col in ("f_ap", "f_ml"):
+        if col not in values:
+            continue
+        over = np.abs(values[col]) > plaus.f_ap_per_weight_max * weight
+        if over.any():
+            row = int(np.argmax(over))
+            raise RecordingError(
+                f"{path}: column '{col}' reaches {values[col][row]:g} N at row {row}, over "
+                f"{plaus.f_ap_per_weight_max:g} of the body weight {weight:.0f} N (forces in N?)"
+            )
+    if "f_z" not in values:
+        return
+    ratio = values["f_z"] / weight
+    mean = float(ratio.mean())
+    low, high = plaus.f_z_per_weight
+    quantiles = np.quantile(ratio, [0.05, 0.95])  # a unit slip scales every row alike
+    slip = next(
+        (
+            h
+            for r, h in UNIT_SLIPS
+            if (quantiles > 0).all() and (abs(np.log(quantiles / r)) < 0.15).all()
+        ),
+        None,
+    )
+    off = _outside(pd.Series(ratio), low, high).to_numpy()
+    if off.any() and slip is None:
+        row = int(np.argmax(off))
+        raise RecordingError(
+            f"{path}: column 'f_z' is {values['f_z'][row]:g} N at row {row}, "
+            f"{ratio[row]:.2f} of the body weight (plausible {plaus.f_z_per_weight}): "
+            "the subject stepped off the plate, or the mass or the force unit is wrong"
+        )
+    if slip is not None or not low <= mean <= high:
+        raise RecordingError(
+            f"{path}: column 'f_z' averages {mean * weight:g} N, {mean:.3f} of the body "
+            f"weight {weight:.0f} N of the mass {mass:g} kg; in quiet standing the mean "
+            f"vertical force is the weight (plausible {plaus.f_z_per_weight}): "
+            f"{slip or 'the mass in kg and the forces in N?'}"
+        )
+
+
 def check_trial(
     table: pd.DataFrame,
     path: str | Path,
@@ -175,7 +231,7 @@ def check_trial(
     Examples
     --------
     >>> t = np.arange(1500) / 100.0
-    >>> table = pd.DataFrame({"time": t, "cop_ap": 0.01 * np.sin(t), "f_ap": 0.0})
+    >>> table = pd.DataFrame({"time": t, "cop_ap": 0.01 * np.sin(t), "f_ap": np.cos(t)})
     >>> check_trial(table, "demo", None, 10.0).attrs["fs"]
     100.0
     >>> check_trial(table.assign(cop_ap=10 * np.sin(t)), "demo", None, 10.0)
@@ -217,28 +273,19 @@ def check_trial(
             f"{path}: column 'time' spans {span:.2f} s, "
             f"shorter than the {min_duration:g} s the analysis needs"
         )
-    _range_check(path, "cop_ap", values["cop_ap"], plaus.cop_range_m)
+    for col in ("cop_ap", "cop_ml"):
+        if col in values:
+            _range_check(path, col, values[col], plaus.cop_range_m)
     if "laser_d" in values:
         _range_check(path, "laser_d", values["laser_d"], plaus.laser_range_m)
-    if mass is not None:
-        weight = float(mass) * G
-        over = np.abs(values["f_ap"]) > plaus.f_ap_per_weight_max * weight
-        if over.any():
-            row = int(np.argmax(over))
+    for col in ("f_ap", "f_ml", "f_z"):
+        if col in values and np.ptp(values[col]) == 0:
             raise RecordingError(
-                f"{path}: column 'f_ap' reaches {values['f_ap'][row]:g} N at row {row}, over "
-                f"{plaus.f_ap_per_weight_max:g} of the body weight {weight:.0f} N (forces in N?)"
+                f"{path}: column '{col}' is constant at {values[col][0]:g} N over all "
+                f"{values[col].size} rows: a dead channel?"
             )
-        if "f_z" in values:
-            ratio = values["f_z"] / weight
-            off = _outside(pd.Series(ratio), *plaus.f_z_per_weight).to_numpy()
-            if off.any():
-                row = int(np.argmax(off))
-                raise RecordingError(
-                    f"{path}: column 'f_z' is {values['f_z'][row]:g} N at row {row}, "
-                    f"{ratio[row]:.2f} of the body weight (plausible {plaus.f_z_per_weight}): "
-                    "the subject stepped off the plate, or the mass or the force unit is wrong"
-                )
+    if mass is not None:
+        _force_checks(path, values, float(mass), plaus)
     out = pd.DataFrame(values)
     out.attrs["fs"] = rate
     return out

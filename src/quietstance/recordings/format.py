@@ -297,7 +297,7 @@ def read_trial(
     >>> import tempfile
     >>> path = Path(tempfile.mkdtemp()) / "Y01_trial1.csv"
     >>> t = np.arange(2000) / 100.0
-    >>> pd.DataFrame({"time": t, "cop_ap": 0.01 * np.sin(t), "f_ap": 0.0,
+    >>> pd.DataFrame({"time": t, "cop_ap": 0.01 * np.sin(t), "f_ap": np.cos(t),
     ...               "laser_d": 0.01 * np.sin(t)}).to_csv(path, index=False)
     >>> trial = read_trial(path, fs=None, min_duration=10.0)
     >>> trial.shape, trial.attrs["fs"]

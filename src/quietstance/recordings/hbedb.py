@@ -279,6 +279,35 @@ def hbedb_subjects(trials: pd.DataFrame, path: str | Path = "BDSinfo.txt") -> pd
     return subjects.reset_index(drop=True)
 
 
+def _check_cop_moments(path: Path, numbers: dict[str, np.ndarray]) -> None:
+    """Raise naming the file and column if the COP disagrees with the moments.
+
+    The plate's COP is ``COPx = -My / Fz`` and ``COPy = Mx / Fz`` (m; checked on the
+    data to 1e-8 m); the file's COP in cm must match them to 5 % of their RMS (plus
+    0.1 mm), which catches a COP in m or mm where cm is expected, and moments or
+    forces in the wrong unit.
+    """
+    fz = numbers["Fz[N]"]
+    if (fz < 0.1 * np.median(fz)).any() or not np.median(fz) > 0:
+        return  # off the plate: check_trial's f_z checks name the row when the mass is known
+    for col, moment, sign in (("COPx[cm]", "My[Nm]", -1.0), ("COPy[cm]", "Mx[Nm]", 1.0)):
+        expected = sign * numbers[moment] / fz
+        cop = numbers[col] / 100.0
+        error = float(np.sqrt(np.mean((cop - expected) ** 2)))
+        size = float(np.sqrt(np.mean(expected**2)))
+        if error > 0.05 * size + 1e-4:
+            scale = float(np.dot(cop, expected) / np.dot(expected, expected))
+            slip = ""
+            for ratio, unit in ((1e-2, "m"), (1e1, "mm")):
+                if scale > 0 and abs(np.log(scale / ratio)) < 0.2:
+                    slip = f" (the COP in {unit} rather than cm?)"
+            raise RecordingError(
+                f"{path}: column '{col}' (in m: / 100) is {scale:.3g} times "
+                f"{'-' if sign < 0 else ''}{moment} / Fz[N], the COP of the plate's moments "
+                f"(RMS difference {error:.3g} m){slip}"
+            )
+
+
 def read_hbedb_trial(
     path: str | Path,
     *,
@@ -339,6 +368,12 @@ def read_hbedb_trial(
                 f"value(s), the first at row {int(np.argmax(bad))}"
             )
         numbers[col] = values
+    for col in HBEDB_COLUMNS[1:]:
+        if np.ptp(numbers[col]) == 0:
+            raise RecordingError(
+                f"{path}: column '{col}' is constant at {numbers[col][0]:g} over all "
+                f"{numbers[col].size} rows: a dead channel?"
+            )
     table = pd.DataFrame(
         {
             "time": numbers["Time[s]"],
@@ -349,7 +384,9 @@ def read_hbedb_trial(
             "f_z": numbers["Fz[N]"],
         }
     )
-    return check_trial(table, path, None, min_duration, mass=mass, plausibility=plausibility)
+    trial = check_trial(table, path, None, min_duration, mass=mass, plausibility=plausibility)
+    _check_cop_moments(path, numbers)
+    return trial
 
 
 def convert_hbedb(

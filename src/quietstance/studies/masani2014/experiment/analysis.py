@@ -369,7 +369,7 @@ def analyse_recordings(
     >>> subjects = pd.DataFrame([["Y01", "young", "F", 25.0, 60.0, 1.7, 1.0]],
     ...                         columns=SUBJECT_COLUMNS)
     >>> t = np.arange(2000) / 100.0
-    >>> trial = pd.DataFrame({"time": t, "cop_ap": 1e-3 * np.sin(t), "f_ap": 0.0 * t,
+    >>> trial = pd.DataFrame({"time": t, "cop_ap": 1e-3 * np.sin(t), "f_ap": 0.1 * np.cos(t),
     ...                       "laser_d": 1e-3 * np.sin(t)})
     >>> write_recordings(folder, subjects, {"Y01": [trial, trial]}, fmt="csv")
     >>> per_trial, per_subject = analyse_recordings(folder, groups=["young"], fs=100.0,
