@@ -20,10 +20,11 @@ from quietstance.posturography import (
     ellipse_area,
     mean_speed,
 )
-from quietstance.recordings import RecordingError
+from quietstance.recordings import Plausibility, RecordingError
 from quietstance.recordings.hbedb import (
     HBEDB_COLUMNS,
     convert_hbedb,
+    hbedb_recordings,
     hbedb_subjects,
     open_hbedb,
     read_hbedb_trial,
@@ -306,3 +307,107 @@ def test_class1_the_moments_give_the_cop_on_every_shipped_trial(db):
         raw = _raw(path)
         np.testing.assert_allclose(raw["COPx[cm]"] / 100, -raw["My[Nm]"] / raw["Fz[N]"], atol=1e-6)
         np.testing.assert_allclose(raw["COPy[cm]"] / 100, raw["Mx[Nm]"] / raw["Fz[N]"], atol=1e-6)
+
+
+# --------------------------------------------- class 2: the reader applies the bounds
+
+
+def _edit_info(folder: Path, change) -> Path:
+    path = folder / "BDSinfo.txt"
+    info = pd.read_csv(path, sep="\t", encoding="latin-1")
+    change(info).to_csv(path, sep="\t", index=False, encoding="latin-1")
+    return path
+
+
+def _subject(info: pd.DataFrame, sid: int, **values) -> pd.DataFrame:
+    for col, value in values.items():
+        info[col] = info[col].astype(object)
+        info.loc[info["Subject"] == sid, col] = value
+    return info
+
+
+@pytest.mark.parametrize(
+    ("values", "words"),
+    [
+        ({"Height": 1.575}, r"column 'Height' is 1.575, 0.01575 m \(the HBEDB gives cm\)"),
+        ({"Height": 2575.0}, r"column 'Height' is 2575.0, 25.75 m \(the HBEDB gives cm\)"),
+        ({"Age": 330.0}, "column 'Age' is 330.0, 330 years"),
+        ({"Weight": 5.42}, "column 'Weight' is 5.42, 5.42 kg"),
+    ],
+    ids=["height-in-m", "height-in-mm", "age", "mass"],
+)
+def test_class2_the_subject_bounds_are_applied_naming_the_line(tmp_path, values, words):
+    folder = _copy_sample(tmp_path)
+    path = _edit_info(folder, lambda t: _subject(t, 2, **values))
+    with pytest.raises(RecordingError, match=rf"BDSinfo.txt: line 14 \(trial BDS00013, subject 2\)"
+                       rf": {words}, outside the plausible"):  # fmt: skip
+        open_hbedb(folder)
+    assert path.exists()
+
+
+def test_class2_the_configured_subject_bounds_reach_the_reader():
+    with pytest.raises(RecordingError, match=r"line 2 .*'Weight' is 54.2.*\(60.0, 250.0\)"):
+        open_hbedb(SAMPLE, plausibility=Plausibility(mass_kg=(60.0, 250.0)))
+    assert len(open_hbedb(SAMPLE, plausibility=Plausibility(mass_kg=(40.0, 250.0))).trials) == 15
+
+
+def test_class2_an_empty_group_is_refused_naming_the_line(tmp_path):
+    folder = _copy_sample(tmp_path)
+    _edit_info(folder, lambda t: _subject(t, 2, AgeGroup=np.nan))
+    with pytest.raises(
+        RecordingError, match=r"line 14 \(trial BDS00013\): column 'AgeGroup' is empty"
+    ):
+        open_hbedb(folder)
+
+
+def test_class2_a_condition_in_another_case_is_analysed(tmp_path):
+    folder = _copy_sample(tmp_path)
+    _edit_info(folder, lambda t: _subject(t, 2, Vision="open", Surface="FIRM"))
+    trials = open_hbedb(folder).trials
+    assert len(trials) == 15 and set(trials["Vision"]) == {"Open"}
+    _edit_info(folder, lambda t: _subject(t, 2, Vision="Opened"))
+    with pytest.raises(
+        RecordingError, match=r"line 14 \(trial BDS00013\): column 'Vision' is 'Opened'"
+    ):
+        open_hbedb(folder)
+
+
+def test_class2_a_trial_file_in_upper_case_is_analysed(tmp_path):
+    folder = _copy_sample(tmp_path)
+    (folder / "data/BDS00013.txt.gz").rename(folder / "data/BDS00013.TXT.GZ")
+    (folder / "data/BDS00014.txt.gz").rename(folder / "data/bds00014.txt.gz")
+    db = open_hbedb(folder)
+    assert len(db.trials) == 15
+    table = _measure(folder)
+    assert len(table) == 15 and table["trial"].str.startswith("BDS").all()
+
+
+def test_class2_a_configured_group_not_in_the_data_is_a_typo():
+    with pytest.raises(
+        ValueError, match=r"\['Yuong'\] are in no row .* the groups there are \['Old', 'Young'\]"
+    ):
+        open_hbedb(SAMPLE, groups=["Yuong", "Old"])
+
+
+def test_class2_a_subject_in_no_configured_group_is_not_pooled(tmp_path):
+    assert set(open_hbedb(SAMPLE, groups=["Young"]).trials["Subject"]) == {1, 2, 3, 5}
+    folder = _copy_sample(tmp_path)
+    _edit_info(folder, lambda t: _subject(t, 2, AgeGroup="Middle"))
+    db = open_hbedb(folder, groups=["Young", "Old"])
+    assert 2 not in set(db.trials["Subject"]) and len(db.trials) == 12
+    subjects, trials = hbedb_recordings(folder, groups=["young", "old"])  # as the config says
+    assert "2" not in trials and set(subjects["group"]) == {"young", "old"}
+
+
+@pytest.mark.parametrize(
+    ("encoding", "words"),
+    [("utf-8-sig", "a UTF-8 byte-order mark"), ("utf-16", "a UTF-16 byte-order mark"),
+     ("utf-16-le", "NUL bytes")],
+)  # fmt: skip
+def test_class2_a_bom_or_utf16_metadata_file_is_named_as_such(tmp_path, encoding, words):
+    folder = _copy_sample(tmp_path)
+    path = folder / "BDSinfo.txt"
+    path.write_text(path.read_text(encoding="latin-1"), encoding=encoding)
+    with pytest.raises(RecordingError, match=f"BDSinfo.txt: .*{words}") as err:
+        open_hbedb(folder)
+    assert "missing column" not in str(err.value)

@@ -14,7 +14,7 @@ from snakemake.exceptions import WorkflowError
 # the library of this checkout (also what the installed, editable package points at)
 sys.path.insert(0, os.path.join(workflow.basedir, "src"))
 
-from quietstance.recordings import RecordingError, trial_files
+from quietstance.recordings import Plausibility, RecordingError, trial_files
 from quietstance.recordings.hbedb import open_hbedb
 from quietstance.studies.config import ConfigError, plain, validate
 from quietstance.studies.config_sources import coerce_overrides, duplicate_keys
@@ -143,6 +143,8 @@ def hbedb_selection():
             vision=HBEDB["vision"],
             surface=HBEDB["surface"],
             group_column=HBEDB["group_column"],
+            groups=HBEDB["groups"],
+            plausibility=Plausibility(**plain(HBEDB["plausibility"])),
         )
     except (RecordingError, ValueError) as exc:
         raise WorkflowError(f"config key 'realdata.hbedb.source': {exc}") from None

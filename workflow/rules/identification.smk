@@ -235,7 +235,13 @@ rule identification_realdata_identify:
         selection=plain(
             {
                 k: HBEDB[k]
-                for k in ("vision", "surface", "group_column", "com_estimator")
+                for k in (
+                    "vision",
+                    "surface",
+                    "group_column",
+                    "groups",
+                    "com_estimator",
+                )
             }
         ),
         min_duration_s=float(HBEDB["analysis"]["min_duration_s"]),

@@ -41,7 +41,13 @@ rule realdata_hbedb_measure:
         selection=plain(
             {
                 k: HBEDB[k]
-                for k in ("vision", "surface", "group_column", "com_estimator")
+                for k in (
+                    "vision",
+                    "surface",
+                    "group_column",
+                    "groups",
+                    "com_estimator",
+                )
             }
         ),
         analysis=plain(
@@ -69,7 +75,10 @@ rule realdata_hbedb_gather:
     conda:
         QUIETSTANCE_ENV
     params:
-        selection=plain({k: HBEDB[k] for k in ("vision", "surface", "group_column")}),
+        selection=plain(
+            {k: HBEDB[k] for k in ("vision", "surface", "group_column", "groups")}
+        ),
+        plausibility=plain(HBEDB["plausibility"]),
     script:
         "../scripts/realdata_hbedb_gather.py"
 

@@ -16,6 +16,8 @@ db = open_hbedb(
     vision=p.selection["vision"],
     surface=p.selection["surface"],
     group_column=p.selection["group_column"],
+    groups=p.selection["groups"],
+    plausibility=Plausibility(**p.plausibility),
 )
 log.info(db.summary())
 grid = p.study["model2"]["inv_omega_n_grid"]

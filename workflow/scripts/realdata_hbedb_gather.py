@@ -5,6 +5,7 @@ from pathlib import Path
 import pandas as pd
 
 from quietstance.io import setup_logging, write_table
+from quietstance.recordings import Plausibility
 from quietstance.recordings.hbedb import hbedb_subjects, open_hbedb
 from quietstance.studies.realdata.hbedb import subject_means
 
@@ -18,6 +19,8 @@ db = open_hbedb(
     vision=p.selection["vision"],
     surface=p.selection["surface"],
     group_column=p.selection["group_column"],
+    groups=p.selection["groups"],
+    plausibility=Plausibility(**p.plausibility),
 )
 subjects = subject_means(trials, hbedb_subjects(db.trials, db.folder / "BDSinfo.txt"))
 write_table(trials, snakemake.output.trials)

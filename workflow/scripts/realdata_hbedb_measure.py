@@ -17,6 +17,8 @@ db = open_hbedb(
     vision=p.selection["vision"],
     surface=p.selection["surface"],
     group_column=p.selection["group_column"],
+    groups=p.selection["groups"],
+    plausibility=Plausibility(**p.plausibility),
 )
 log.info(db.summary())
 rows = [i for i in range(len(db.trials)) if i % chunks == item - 1]

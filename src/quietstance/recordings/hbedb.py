@@ -29,6 +29,7 @@ import numpy as np
 import pandas as pd
 
 from ..io import write_table
+from . import hbedb_checks as hc
 from .checks import Plausibility, RecordingError, check_trial
 from .writers import write_subjects, write_trials
 
@@ -58,13 +59,11 @@ HBEDB_COLUMNS = [
 ]
 """The header of an HBEDB trial file."""
 
-METADATA_COLUMNS = ["Trial", "Subject", "Vision", "Surface", "Age", "AgeGroup", "Gender",
-                    "Height", "Weight"]  # fmt: skip
 VISIONS = ("Open", "Closed")
 """The vision conditions of the database."""
 SURFACES = ("Firm", "Foam")
 """The surface conditions of the database."""
-TRIAL_FILE = re.compile(r"^(?P<trial>BDS\d{5})\.txt(?:\.gz)?$")
+TRIAL_FILE = re.compile(r"^(?P<trial>BDS\d{5})\.txt(?:\.gz)?$", re.IGNORECASE)
 
 
 @dataclass(frozen=True)
@@ -112,24 +111,6 @@ class HBEDBFolder:
         )
 
 
-def _read_metadata(folder: Path) -> pd.DataFrame:
-    """Read ``BDSinfo.txt`` (latin-1, tab-separated, CRLF) and check its columns."""
-    path = folder / "BDSinfo.txt"
-    if not path.exists():
-        raise RecordingError(f"{path}: no metadata file (BDSinfo.txt) in the HBEDB folder")
-    try:
-        table = pd.read_csv(path, sep="\t", encoding="latin-1")
-    except Exception as exc:  # noqa: BLE001 - every reader error, named by its file
-        raise RecordingError(f"{path}: cannot be read as tab-separated text: {exc}") from None
-    missing = [c for c in METADATA_COLUMNS if c not in table.columns]
-    if missing:
-        raise RecordingError(f"{path}: missing column(s) {missing}; expected {METADATA_COLUMNS}")
-    repeated = table.loc[table["Trial"].duplicated(), "Trial"].tolist()
-    if repeated:
-        raise RecordingError(f"{path}: column 'Trial' repeats {repeated}")
-    return table
-
-
 def _find_trial_files(folder: Path) -> dict[str, Path]:
     """Every ``BDSnnnnn.txt[.gz]`` in the folder or its ``data/``, by trial name."""
     found: dict[str, Path] = {}
@@ -140,7 +121,7 @@ def _find_trial_files(folder: Path) -> dict[str, Path]:
             match = TRIAL_FILE.match(path.name)
             if not match:
                 continue
-            trial = match["trial"]
+            trial = match["trial"].upper()
             if trial in found:
                 raise RecordingError(f"{found[trial]} and {path}: two files for trial {trial}")
             found[trial] = path
@@ -153,6 +134,8 @@ def open_hbedb(
     vision: Sequence[str] = ("Open",),
     surface: Sequence[str] = ("Firm",),
     group_column: str = "AgeGroup",
+    groups: Sequence[str] | None = None,
+    plausibility: Plausibility | None = None,
 ) -> HBEDBFolder:
     """Open an HBEDB folder and select the trials of some conditions.
 
@@ -166,6 +149,13 @@ def open_hbedb(
         The surfaces selected (Masani et al.'s: firm).
     group_column : str, default "AgeGroup"
         The metadata column that gives a subject's group.
+    groups : sequence of str, optional
+        The groups analysed: a subject in none of them is left out of the selection
+        (matched case-insensitively, written as given here); a group that is in no row
+        of the metadata is refused as a likely typo. All groups if None.
+    plausibility : Plausibility, optional
+        The subjects' bounds (``age_years``, ``height_m``, ``mass_kg``) every selected
+        row must meet (:class:`.checks.Plausibility`'s defaults if None).
 
     Returns
     -------
@@ -178,8 +168,10 @@ def open_hbedb(
         If a condition is not one of the database's, or ``group_column`` is not a
         metadata column.
     RecordingError
-        Naming the file: no or unreadable metadata, two files for one trial, or a trial
-        file with no metadata row.
+        Naming the file: no or unreadable metadata (a byte-order mark, UTF-16), two
+        files for one trial, a trial file with no metadata row; naming the line of
+        ``BDSinfo.txt``: a selected trial's condition not one of the database's, its
+        group empty, or its subject's age, height or mass outside the bounds.
 
     Examples
     --------
@@ -195,7 +187,7 @@ def open_hbedb(
         unknown = sorted(set(values) - set(allowed))
         if unknown or not values:
             raise ValueError(f"{name} must be among {list(allowed)}; got {list(values)}")
-    metadata = _read_metadata(folder)
+    metadata = hc.read_metadata(folder)
     if group_column not in metadata.columns:
         raise ValueError(f"group_column {group_column!r} is not a column of BDSinfo.txt")
     files = _find_trial_files(folder)
@@ -205,13 +197,17 @@ def open_hbedb(
             f"{files[orphans[0]]}: trial {orphans[0]} has no row in {folder / 'BDSinfo.txt'}"
             + (f" (nor do {len(orphans) - 1} more)" if len(orphans) > 1 else "")
         )
-    selected = metadata[
-        metadata["Trial"].isin(list(files))
-        & metadata["Vision"].isin(list(vision))
-        & metadata["Surface"].isin(list(surface))
-    ].copy()
+    info = folder / "BDSinfo.txt"
+    found = metadata[metadata["Trial"].isin(list(files))].copy()
+    for col, allowed in (("Vision", VISIONS), ("Surface", SURFACES)):
+        found[col] = hc.canonical(found, col, allowed, info)
+    selected = found[found["Vision"].isin(list(vision)) & found["Surface"].isin(list(surface))]
+    selected = selected.copy()
     selected["path"] = selected["Trial"].map(files)
-    selected["group"] = selected[group_column].astype(str)
+    selected["group"] = hc.group_values(metadata, selected, group_column, groups, info)
+    if groups is not None:
+        selected = selected[selected["group"].isin(list(groups))]
+    hc.check_subject_bounds(selected, plausibility or Plausibility(), info)
     return HBEDBFolder(
         folder=folder,
         metadata=metadata,
@@ -279,35 +275,6 @@ def hbedb_subjects(trials: pd.DataFrame, path: str | Path = "BDSinfo.txt") -> pd
     return subjects.reset_index(drop=True)
 
 
-def _check_cop_moments(path: Path, numbers: dict[str, np.ndarray]) -> None:
-    """Raise naming the file and column if the COP disagrees with the moments.
-
-    The plate's COP is ``COPx = -My / Fz`` and ``COPy = Mx / Fz`` (m; checked on the
-    data to 1e-8 m); the file's COP in cm must match them to 5 % of their RMS (plus
-    0.1 mm), which catches a COP in m or mm where cm is expected, and moments or
-    forces in the wrong unit.
-    """
-    fz = numbers["Fz[N]"]
-    if (fz < 0.1 * np.median(fz)).any() or not np.median(fz) > 0:
-        return  # off the plate: check_trial's f_z checks name the row when the mass is known
-    for col, moment, sign in (("COPx[cm]", "My[Nm]", -1.0), ("COPy[cm]", "Mx[Nm]", 1.0)):
-        expected = sign * numbers[moment] / fz
-        cop = numbers[col] / 100.0
-        error = float(np.sqrt(np.mean((cop - expected) ** 2)))
-        size = float(np.sqrt(np.mean(expected**2)))
-        if error > 0.05 * size + 1e-4:
-            scale = float(np.dot(cop, expected) / np.dot(expected, expected))
-            slip = ""
-            for ratio, unit in ((1e-2, "m"), (1e1, "mm")):
-                if scale > 0 and abs(np.log(scale / ratio)) < 0.2:
-                    slip = f" (the COP in {unit} rather than cm?)"
-            raise RecordingError(
-                f"{path}: column '{col}' (in m: / 100) is {scale:.3g} times "
-                f"{'-' if sign < 0 else ''}{moment} / Fz[N], the COP of the plate's moments "
-                f"(RMS difference {error:.3g} m){slip}"
-            )
-
-
 def read_hbedb_trial(
     path: str | Path,
     *,
@@ -368,12 +335,7 @@ def read_hbedb_trial(
                 f"value(s), the first at row {int(np.argmax(bad))}"
             )
         numbers[col] = values
-    for col in HBEDB_COLUMNS[1:]:
-        if np.ptp(numbers[col]) == 0:
-            raise RecordingError(
-                f"{path}: column '{col}' is constant at {numbers[col][0]:g} over all "
-                f"{numbers[col].size} rows: a dead channel?"
-            )
+    hc.check_dead_channels(path, numbers)
     table = pd.DataFrame(
         {
             "time": numbers["Time[s]"],
@@ -385,7 +347,7 @@ def read_hbedb_trial(
         }
     )
     trial = check_trial(table, path, None, min_duration, mass=mass, plausibility=plausibility)
-    _check_cop_moments(path, numbers)
+    hc.check_cop_moments(path, numbers)
     return trial
 
 
@@ -483,6 +445,8 @@ def hbedb_recordings(
     vision: Sequence[str] = ("Open",),
     surface: Sequence[str] = ("Firm",),
     group_column: str = "AgeGroup",
+    groups: Sequence[str] | None = None,
+    plausibility: Plausibility | None = None,
 ) -> tuple[pd.DataFrame, dict[str, list[tuple[int, Path]]]]:
     """Read an HBEDB folder's subjects and list their selected trials.
 
@@ -494,8 +458,9 @@ def hbedb_recordings(
     ----------
     folder : str or Path
         The folder with ``BDSinfo.txt`` and the trial files (here or in ``data/``).
-    vision, surface, group_column
-        As :func:`open_hbedb` (default: eyes open, firm surface, ``AgeGroup``).
+    vision, surface, group_column, groups, plausibility
+        As :func:`open_hbedb` (default: eyes open, firm surface, ``AgeGroup``, every
+        group, the default bounds).
 
     Returns
     -------
@@ -523,7 +488,10 @@ def hbedb_recordings(
     >>> subjects["id"].tolist(), [k for k, _ in trials["2"]]
     (['1', '2', '3', '4', '5'], [13, 14, 15])
     """
-    db = open_hbedb(folder, vision=vision, surface=surface, group_column=group_column)
+    db = open_hbedb(
+        folder, vision=vision, surface=surface, group_column=group_column,
+        groups=groups, plausibility=plausibility,
+    )  # fmt: skip
     subjects = hbedb_subjects(db.trials, db.folder / "BDSinfo.txt")
     trials: dict[str, list[tuple[int, Path]]] = {sid: [] for sid in subjects["id"]}
     for _, meta in db.trials.iterrows():

@@ -379,7 +379,9 @@ def analyse_recordings(
     """
     hbedb = is_hbedb_folder(folder)
     if hbedb:
-        subjects, trials = hbedb_recordings(folder, vision=vision, surface=surface)
+        subjects, trials = hbedb_recordings(
+            folder, vision=vision, surface=surface, plausibility=plausibility
+        )
         unknown = sorted(set(subjects["group"]) - set(groups))
         if unknown:
             raise RecordingError(
