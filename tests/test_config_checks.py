@@ -357,3 +357,63 @@ def test_class4_duplicated_keys_of_the_config_files_stop_a_dry_run(tmp_path):
     assert proc.returncode != 0
     assert "config file 'config/config.yaml': key 'plot' appears twice" in out, out
     assert f"config file '{extra}': key 'loop.tau' appears twice, on lines 2 and 3" in out, out
+
+
+@pytest.mark.workflow
+def test_class3_a_vision_without_trial_files_stops_a_dry_run_naming_what_the_folder_has(tmp_path):
+    config = small_config()
+    config["realdata"]["hbedb"]["vision"] = ["Closed"]
+    proc = snakemake(make_workdir(tmp_path, config), "-n", check=False)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert "config keys 'realdata.hbedb.vision' ['Closed'] and 'realdata.hbedb.surface'" in out
+    assert "the metadata lists Closed/Firm (15), Closed/Foam (15)" in out, out
+    assert "the folder's trial files are Open/Firm (15)" in out, out
+    assert "Traceback" not in out
+
+
+@pytest.mark.workflow
+@pytest.mark.parametrize(
+    "scatter, key",
+    [
+        ("masani2014_grid", "masani2014.simulation.run.chunks"),
+        ("realdata_hbedb", "realdata.hbedb.chunks"),
+        ("identification_subjects", "identification.chunks"),
+    ],
+)
+def test_class3_every_scatter_refuses_zero_chunks(tmp_path, scatter, key):
+    proc = snakemake(make_workdir(tmp_path), "-n", "--set-scatter", f"{scatter}=0", check=False)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert f"config key '{key}' (or --set-scatter {scatter}=N) is 0; it must be at least 1" in out
+    assert "Traceback" not in out
+
+
+@pytest.mark.workflow
+@pytest.mark.parametrize(
+    "path, scatter, n_items",
+    [
+        (("realdata", "hbedb", "chunks"), "realdata_hbedb", 15),
+        (("identification", "chunks"), "identification_subjects", None),
+    ],
+)
+def test_class3_more_chunks_than_items_are_refused_naming_the_key(tmp_path, path, scatter, n_items):
+    config = small_config()
+    if n_items is None:  # the cohort's subjects
+        n_items = sum(int(g["n"]) for g in config["masani2014"]["experiment"]["groups"].values())
+    block = config
+    for k in path[:-1]:
+        block = block[k]
+    block[path[-1]] = n_items + 1
+    workdir = make_workdir(tmp_path, config)
+    key = ".".join(path)
+    proc = snakemake(workdir, "-n", check=False)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert f"config key '{key}' (or --set-scatter {scatter}=N) is {n_items + 1}, more" in out, out
+    assert f"give 1..{n_items}" in out
+    block[path[-1]] = n_items
+    workdir = make_workdir(tmp_path, config)
+    assert snakemake(workdir, "-n", check=False).returncode == 0
+    flag = snakemake(workdir, "-n", "--set-scatter", f"{scatter}={n_items + 1}", check=False)
+    assert flag.returncode != 0 and "more chunks than" in flag.stdout + flag.stderr

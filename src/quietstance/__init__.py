@@ -277,6 +277,7 @@ Real recordings (:mod:`quietstance.studies.realdata`)
    studies.realdata.hbedb.subject_means                     -- a subject's mean over trials
    studies.realdata.hbedb.hbedb_tables                      -- Fig. 2's analogue, Eqs. (1)-(2)
    studies.realdata.hbedb.central_claim                     -- the paper's central statement
+   studies.realdata.hbedb.empty_selection                   -- why a selection holds no trial
    studies.realdata.plots.plot_fig2                         -- Fig. 2 on real data
    studies.realdata.com_validation.validate_com_estimators  -- COM against the truth
    studies.realdata.com_validation.validation_summary       -- per estimator and rate

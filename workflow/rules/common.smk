@@ -18,6 +18,7 @@ from quietstance.recordings import RecordingError, trial_files
 from quietstance.recordings.hbedb import open_hbedb
 from quietstance.studies.config import ConfigError, plain, validate
 from quietstance.studies.config_sources import coerce_overrides, duplicate_keys
+from quietstance.studies.realdata.hbedb import empty_selection
 from quietstance.studies.lee2021.settings import DipCaseSettings, ScalarSettings
 from quietstance.studies.masani2014.simulation.map_claims import (
     MAP_CLAIMS as NOISE_MAP_CLAIM_IDS,
@@ -138,7 +139,7 @@ HBEDB_SOURCE = os.path.expanduser(HBEDB["source"])
 def hbedb_selection():
     """The HBEDB folder opened at parse time (a bad folder stops the run before any job)."""
     try:
-        return open_hbedb(
+        db = open_hbedb(
             HBEDB_SOURCE,
             vision=HBEDB["vision"],
             surface=HBEDB["surface"],
@@ -146,6 +147,14 @@ def hbedb_selection():
         )
     except (RecordingError, ValueError) as exc:
         raise WorkflowError(f"config key 'realdata.hbedb.source': {exc}") from None
+    empty = empty_selection(db, HBEDB["group_column"])
+    if empty:
+        raise WorkflowError(
+            "Invalid configuration: config keys 'realdata.hbedb.vision' "
+            f"{HBEDB['vision']} and 'realdata.hbedb.surface' {HBEDB['surface']} select "
+            f"nothing in 'realdata.hbedb.source' ({HBEDB_SOURCE}): {empty}"
+        )
+    return db
 
 
 HBEDB_DB = hbedb_selection()
@@ -153,3 +162,19 @@ HBEDB_FILES = [
     os.path.join(HBEDB_SOURCE, "BDSinfo.txt"),
     *map(str, HBEDB_DB.trials["path"]),
 ]
+
+
+def check_scatter(name, key, n_items=None, items="items"):
+    """Stop before any job unless the scatter `name` (config key `key`, or --set-scatter
+    name=N) has 1..n_items chunks: an empty chunk would have nothing to measure."""
+    n = len(getattr(scatter, name)("{scatteritem}"))
+    where = f"config key '{key}' (or --set-scatter {name}=N)"
+    if n < 1:
+        raise WorkflowError(
+            f"Invalid configuration: {where} is {n}; it must be at least 1"
+        )
+    if n_items is not None and n > n_items:
+        raise WorkflowError(
+            f"Invalid configuration: {where} is {n}, more chunks than the {n_items} "
+            f"{items} to split: give 1..{n_items}"
+        )

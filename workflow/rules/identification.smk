@@ -27,6 +27,14 @@ scattergather:
     identification_subjects=int(IDENT["chunks"]),
 
 
+check_scatter(
+    "identification_subjects",
+    "identification.chunks",
+    sum(int(g["n"]) for g in MASANI_EXP["groups"].values()),
+    "subjects of the cohort ('masani2014.experiment.groups')",
+)
+
+
 IDENTIFICATION_OUTPUTS = [
     f"{IDENT_DIR}/tables/error_summary.csv",
     f"{IDENT_DIR}/tables/group_tests.csv",

@@ -12,12 +12,7 @@ scattergather:
     masani2014_grid=int(MASANI_SIM["run"]["chunks"]),
 
 
-if not scatter.masani2014_grid("{scatteritem}"):
-    raise WorkflowError(
-        "Invalid configuration: the number of simulation chunks (config key "
-        "'masani2014.simulation.run.chunks', or --set-scatter masani2014_grid=N) must "
-        "be at least 1"
-    )
+check_scatter("masani2014_grid", "masani2014.simulation.run.chunks")
 
 
 MASANI2014_SIMULATION_OUTPUTS = [

@@ -10,6 +10,11 @@ scattergather:
     realdata_hbedb=int(HBEDB["chunks"]),
 
 
+check_scatter(
+    "realdata_hbedb", "realdata.hbedb.chunks", len(HBEDB_DB.trials), "selected trials"
+)
+
+
 REALDATA_OUTPUTS = [
     f"{REALDATA_DIR}/tables/trials.csv",
     f"{REALDATA_DIR}/tables/central_claim.csv",

@@ -21,17 +21,76 @@ import pandas as pd
 
 from ...posturography import Differentiator, ellipse_area, mean_speed
 from ...recordings import Plausibility
-from ...recordings.hbedb import HBEDBFolder, hbedb_subjects, read_hbedb_trial
+from ...recordings.hbedb import (
+    SURFACES,
+    VISIONS,
+    HBEDBFolder,
+    hbedb_subjects,
+    open_hbedb,
+    read_hbedb_trial,
+)
 from ...stats import correlations
 from ..masani2014.experiment.analysis import FIG2B_PAIRS, analyse_force_plate_trial
 from ..masani2014.experiment.tables import MIN_CORRELATION_N, fig2_tables, fig3_tables
 
-__all__ = ["TRIAL_KEYS", "central_claim", "hbedb_tables", "measure_trials", "subject_means"]
+__all__ = [
+    "TRIAL_KEYS",
+    "central_claim",
+    "empty_selection",
+    "hbedb_tables",
+    "measure_trials",
+    "subject_means",
+]
 
 log = logging.getLogger(__name__)
 
 TRIAL_KEYS = ["trial", "subject", "vision", "surface", "group"]
 """The identity and condition columns of the per-trial table."""
+
+
+def _conditions(table: pd.DataFrame) -> str:
+    """Describe the (vision, surface) conditions of a table's rows, with their counts."""
+    if table.empty:
+        return "none"
+    counts = table.groupby(["Vision", "Surface"], sort=True).size()
+    return ", ".join(f"{v}/{s} ({n})" for (v, s), n in counts.items())
+
+
+def empty_selection(db: HBEDBFolder, group_column: str = "AgeGroup") -> str | None:
+    """Explain why an HBEDB selection holds no trial, or return None if it holds some.
+
+    Parameters
+    ----------
+    db : HBEDBFolder
+        The opened folder and its selection
+        (:func:`quietstance.recordings.hbedb.open_hbedb`).
+    group_column : str, default "AgeGroup"
+        The metadata column of the groups (as given to ``open_hbedb``).
+
+    Returns
+    -------
+    str or None
+        None if ``db.trials`` has a row; else the conditions (vision/surface, with
+        trial counts) of the folder's metadata and of its trial files.
+
+    Examples
+    --------
+    >>> import quietstance, pathlib
+    >>> sample = pathlib.Path(quietstance.__file__).parents[2] / "data/hbedb_sample"
+    >>> empty_selection(open_hbedb(sample)) is None
+    True
+    >>> print(empty_selection(open_hbedb(sample, vision=["Closed"])))
+    no trial file of the selected conditions: the metadata lists Closed/Firm (15), \
+Closed/Foam (15), Open/Firm (15), Open/Foam (15); the folder's trial files are Open/Firm (15)
+    """
+    if len(db.trials):
+        return None
+    present = open_hbedb(db.folder, vision=VISIONS, surface=SURFACES, group_column=group_column)
+    return (
+        "no trial file of the selected conditions: the metadata lists "
+        f"{_conditions(db.metadata)}; the folder's trial files are "
+        f"{_conditions(present.trials)}"
+    )
 
 
 def measure_trials(
