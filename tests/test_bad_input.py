@@ -594,3 +594,32 @@ def test_library_functions_refuse_bad_arguments_naming_them(call, error, words):
     with pytest.raises(error) as err:
         call()
     assert words in str(err.value), str(err.value)
+
+
+def test_class7_a_com_validation_too_short_for_the_estimators_is_refused():
+    from quietstance.studies.config_checks import COM_VALIDATION_MIN_S
+    from quietstance.studies.realdata.com_validation import (
+        MIN_COMPARED_S,
+        validate_com_estimators,
+    )
+
+    assert COM_VALIDATION_MIN_S == 2 * 1.0 + MIN_COMPARED_S  # the library's default discard
+    assert _problems(_edit("realdata.com_validation.duration", 2.0)) == [
+        "config key 'realdata.com_validation.duration' is 2.0 s, too short for the COM "
+        "estimators: 1 s is discarded at each end (the filters' edges) and 10 s are "
+        "compared; give at least 12 s"
+    ]
+    assert _problems(_edit("realdata.com_validation.duration", 12.0)) == []
+    with pytest.raises(ValueError, match=r"duration \(2.0 s\) leaves 0 s .* duration >= 12 s"):
+        validate_com_estimators(
+            pd.DataFrame(),
+            n_trials=1,
+            duration=2.0,
+            transient=1.0,
+            fs=1000.0,
+            rates=[1000.0],
+            noise_taus=[100.0, 100.0, 0.25],
+            sensor_sd={},
+            seed=1,
+            loop={},
+        )

@@ -518,3 +518,39 @@ def test_the_hbedb_figure_draws_every_reference_label():
     labels = [a for ax in fig.axes for a in ax.texts if isinstance(a, Annotation)]
     assert sorted(a.get_text() for a in labels) == ["perturbed B", "perturbed K"]
     assert all(a._check_xy(renderer) for a in labels)  # Matplotlib's own clip test
+
+
+def test_class7_the_hbedb_identification_records_the_truncation_to_the_shortest_trial(
+    tmp_path, caplog
+):
+    import dataclasses
+    import gzip
+    import logging
+    import shutil
+
+    from snakemake_runs import REPO
+
+    from quietstance.recordings.hbedb import open_hbedb
+    from quietstance.studies.identification.realdata import identify_hbedb
+
+    folder = tmp_path / "hbedb"
+    shutil.copytree(REPO / "data/hbedb_sample", folder)
+    trial = folder / "data" / "BDS00001.txt.gz"
+    lines = gzip.decompress(trial.read_bytes()).decode().splitlines(keepends=True)
+    trial.write_bytes(gzip.compress("".join(lines[:4001]).encode()))  # 40 s of 60 s
+    db = open_hbedb(folder)
+    one = db.trials[db.trials["Subject"].astype(str) == "1"].reset_index(drop=True)
+    db = dataclasses.replace(db, trials=one)
+    kwargs = dict(
+        tau=0.08,
+        inv_omega_n_grid=[0.1],
+        com_estimator="lowpass",
+        model1={"m": 10, "first_lag": 2},
+        min_duration=10.0,
+        model2={"discard_s": 1.0, "torque_lags": [1, 2, 3, 5]},
+    )
+    with caplog.at_level(logging.WARNING):
+        table = identify_hbedb(db, **kwargs)
+    assert np.allclose(table["used_s"], 40.0)
+    assert np.allclose(table["truncated_s"], 2 * 20.0)  # the two 60-s trials cut to 40 s
+    assert "subject 1: 3 trials cut to the shortest (40.00 s), dropping 40.00 s" in caplog.text

@@ -17,7 +17,7 @@ from typing import Any
 
 from .masani_config_checks import MASANI_SIMULATION_CHECKS
 
-__all__ = ["CHECKS", "OUTPUT_FOLDERS", "input_folders"]
+__all__ = ["CHECKS", "COM_VALIDATION_MIN_S", "OUTPUT_FOLDERS", "input_folders"]
 
 Check = Callable[[Mapping[str, Any], Path], Iterator[str]]
 CHECKS: list[Check] = []
@@ -26,6 +26,11 @@ CHECKS: list[Check] = []
 OUTPUT_FOLDERS = ("results", "logs", "benchmarks", ".snakemake")
 """The workflow's output folders, relative to its working directory."""
 
+
+COM_VALIDATION_MIN_S = 12.0
+"""Shortest COM-validation trial (s): the 1 s discarded at each end (the filters' edges,
+``validate_com_estimators``' ``discard``) and the 10 s compared
+(:data:`quietstance.studies.realdata.com_validation.MIN_COMPARED_S`)."""
 
 MAX_PASSIVE_DAMPING = 500.0
 """Largest mean passive damping a cohort variant may draw (N m s/rad): five times the
@@ -204,6 +209,18 @@ def _com_validation_rates(cfg: Mapping[str, Any], workdir: Path) -> Iterator[str
                 f"'masani2014.experiment.protocol.fs' = {fs} Hz divided by a whole number "
                 "(and above the 10 Hz low-pass's 20 Hz)"
             )
+
+
+@_check
+def _com_validation_duration(cfg: Mapping[str, Any], workdir: Path) -> Iterator[str]:
+    """Check that the COM validation's trials leave the estimators something to compare."""
+    duration = cfg["realdata"]["com_validation"]["duration"]
+    if duration < COM_VALIDATION_MIN_S:
+        yield (
+            f"config key 'realdata.com_validation.duration' is {duration} s, too short for "
+            f"the COM estimators: 1 s is discarded at each end (the filters' edges) and "
+            f"10 s are compared; give at least {COM_VALIDATION_MIN_S:g} s"
+        )
 
 
 @_check

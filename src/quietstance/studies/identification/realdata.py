@@ -16,6 +16,7 @@ reported, not trusted.
 
 from __future__ import annotations
 
+import logging
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -29,6 +30,8 @@ from ..masani2014.experiment.analysis import estimate_com
 from .fits import identify_trials
 
 __all__ = ["identify_hbedb", "normalised_summary"]
+
+log = logging.getLogger(__name__)
 
 G = STANDARD_GRAVITY
 
@@ -69,7 +72,10 @@ def identify_hbedb(
     DataFrame
         One row per (subject, model, estimator, quantity): ``subject``, ``group``,
         ``n_trials``, ``mgh`` (N m/rad), ``estimate``, ``normalised`` (estimate / mgh:
-        dimensionless for a stiffness, s for a damping) and ``inv_omega_n_chosen``.
+        dimensionless for a stiffness, s for a damping), ``inv_omega_n_chosen``,
+        ``used_s`` (the length of every trial used, s: model 1 pools trials of one
+        length, so each is cut to the subject's shortest) and ``truncated_s`` (the
+        seconds that cut dropped, summed over the subject's trials; also logged).
 
     Examples
     --------
@@ -98,7 +104,18 @@ def identify_hbedb(
             torques.append(trial["cop_ap"].to_numpy(float) * body.m * G)
         if len(rates) != 1:
             raise ValueError(f"subject {sid}: trials at different rates {sorted(rates)}")
-        n = min(len(t) for t in thetas)  # model 1 pools trials of one length
+        # model 1 pools trials of one length: every trial is cut to the shortest, and
+        # what that drops is logged and recorded (columns used_s, truncated_s)
+        n = min(len(t) for t in thetas)
+        truncated_s = sum(len(t) - n for t in thetas) / fs
+        if truncated_s > 0:
+            log.warning(
+                "subject %s: %d trials cut to the shortest (%.2f s), dropping %.2f s in all",
+                sid,
+                len(thetas),
+                n / fs,
+                truncated_s,
+            )
         thetas, torques = [t[:n] for t in thetas], [t[:n] for t in torques]
         chosen, _ = scan_inv_omega_n(
             thetas, torques, fs, tau, list(inv_omega_n_grid), discard_s=float(model2["discard_s"])
@@ -124,6 +141,8 @@ def identify_hbedb(
                     **{k: v for k, v in r.items() if k != "se"},
                     "normalised": r["estimate"] / mgh,
                     "inv_omega_n_chosen": chosen,
+                    "used_s": n / fs,
+                    "truncated_s": truncated_s,
                 }
             )
     return pd.DataFrame(rows)

@@ -25,7 +25,17 @@ from ...models.body import anthropometry
 from ..masani2014.experiment.analysis import COM_ESTIMATORS, estimate_com
 from ..masani2014.experiment.cohort import record_subject
 
-__all__ = ["com_accuracy", "downsample", "validate_com_estimators", "validation_summary"]
+__all__ = [
+    "MIN_COMPARED_S",
+    "com_accuracy",
+    "downsample",
+    "validate_com_estimators",
+    "validation_summary",
+]
+
+MIN_COMPARED_S = 10.0
+"""Shortest stretch (s) over which an estimated COM is compared with the truth, after
+the discarded ends: a few periods of the sway's slowest components (below 0.5 Hz)."""
 
 
 def downsample(table: pd.DataFrame, fs: float, target_fs: float) -> pd.DataFrame:
@@ -139,6 +149,12 @@ def validate_com_estimators(
         One row per (subject, trial, estimator, rate): ``id``, ``group``, ``trial``,
         ``estimator``, ``fs_hz``, ``rms_error_pct``, ``r`` and the true COM RMS (mm).
 
+    Raises
+    ------
+    ValueError
+        If ``duration`` leaves less than :data:`MIN_COMPARED_S` after the two discarded
+        ends (a comparison over nothing would give an all-NaN table).
+
     Examples
     --------
     >>> subject = pd.DataFrame([{"id": "Y01", "group": "young", "mass": 62.0,
@@ -152,6 +168,12 @@ def validate_com_estimators(
     >>> bool((table["r"] > 0.95).all()), len(table)
     (True, 4)
     """
+    if duration - 2 * discard < MIN_COMPARED_S:
+        raise ValueError(
+            f"duration ({duration} s) leaves {duration - 2 * discard:g} s after the "
+            f"discarded ends ({discard} s each); the estimators are compared over at least "
+            f"{MIN_COMPARED_S:g} s: give duration >= {2 * discard + MIN_COMPARED_S:g} s"
+        )
     rows = []
     for _, subject in cohort.iterrows():
         trials = record_subject(
