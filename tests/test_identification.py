@@ -554,3 +554,34 @@ def test_class7_the_hbedb_identification_records_the_truncation_to_the_shortest_
     assert np.allclose(table["used_s"], 40.0)
     assert np.allclose(table["truncated_s"], 2 * 20.0)  # the two 60-s trials cut to 40 s
     assert "subject 1: 3 trials cut to the shortest (40.00 s), dropping 40.00 s" in caplog.text
+
+
+def test_class7_fit_delay_free_refuses_white_noise_and_fits_a_pd_pendulum():
+    from scipy.integrate import solve_ivp
+
+    from quietstance.identification.delay_free import MAX_K_EFF_PER_MGH
+
+    fs, mgh, inertia = 100.0, 500.0, 60.0
+    rng = np.random.default_rng(0)
+    white = rng.normal(0.0, 1e-3, 30_000)
+    with pytest.raises(ValueError, match="not the sway of a closed-loop inverted pendulum"):
+        fit_delay_free([white], fs, mgh, inertia)
+    with pytest.raises(ValueError, match=f"m g h\\) be at most {MAX_K_EFF_PER_MGH:g} m g h"):
+        fit_delay_free([white], fs, mgh, inertia, estimator="ols")
+    assert fit_delay_free([white], fs, mgh, inertia, check=False)[0] > 1e3 * mgh
+    # a PD-controlled inverted pendulum, I theta'' = mgh theta - K theta - B theta' + noise
+    k, b, n = 700.0, 200.0, 30_000
+    torque = rng.normal(0.0, 5.0, n)  # held over each sample
+
+    def loop(t, x):
+        return [
+            x[1],
+            (mgh * x[0] - k * x[0] - b * x[1] + torque[min(int(t * fs), n - 1)]) / inertia,
+        ]
+
+    t = np.arange(n) / fs
+    sway = solve_ivp(loop, (0.0, t[-1]), [0.0, 0.0], t_eval=t, max_step=1 / fs).y[0]
+    sway = sway + rng.normal(0.0, 1e-6, n)  # sensor noise
+    k_eff, b_eff = fit_delay_free([sway], fs, mgh, inertia)
+    assert k_eff == pytest.approx(k, rel=0.1)
+    assert b_eff == pytest.approx(b, rel=0.2)

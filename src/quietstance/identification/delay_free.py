@@ -22,7 +22,12 @@ from .._checks import integer, real
 from ..models.double_pendulum import gains_from_discrete
 from .linear import autocorrelation, cr_estimate, ols_estimate
 
-__all__ = ["delay_free_gains", "fit_delay_free"]
+__all__ = ["MAX_K_EFF_PER_MGH", "delay_free_gains", "fit_delay_free"]
+
+MAX_K_EFF_PER_MGH = 20.0
+"""Largest K_eff / (m g h) that :func:`fit_delay_free` accepts. Quiet standing needs
+K_eff a little above m g h (reported 1-3 m g h; a stiffer loop would sway at several
+Hz); lean without the pendulum's dynamics (white noise) gives thousands."""
 
 
 def delay_free_gains(a_d: ArrayLike, mgh: float, inertia: float, dt: float) -> tuple[float, float]:
@@ -88,6 +93,7 @@ def fit_delay_free(
     m: int = 10,
     first_lag: int = 2,
     discard_s: float = 1.0,
+    check: bool = True,
 ) -> tuple[float, float]:
     """Estimate model 1 (module doc) from trials of lean: (K_eff, B_eff).
 
@@ -111,11 +117,22 @@ def fit_delay_free(
         CR's first lag.
     discard_s : float, default 1
         Start of each trial left out (s).
+    check : bool, default True
+        Refuse lean that is not the sway of a closed-loop inverted pendulum (below).
 
     Returns
     -------
     k_eff, b_eff : float
         Stiffness (N m/rad) and damping (N m s/rad) of the delay-free model.
+
+    Raises
+    ------
+    ValueError
+        With ``check``, if the fit is not that of a standing body's closed loop: an
+        eigenvalue of the estimated discrete loop A on or outside the unit circle (an
+        unstable or non-stationary loop), or K_eff above :data:`MAX_K_EFF_PER_MGH` m g h
+        (white noise, say, gives thousands). The message gives the eigenvalues and
+        K_eff / m g h; ``check=False`` returns the gains regardless.
 
     Examples
     --------
@@ -141,4 +158,15 @@ def fit_delay_free(
     else:
         m = integer("m", m, minimum=1)
         a_d = cr_estimate(autocorrelation(z_arr, m + first_lag), m, first_lag=first_lag)
-    return delay_free_gains(a_d, mgh, inertia, 1.0 / fs)
+    k_eff, b_eff = delay_free_gains(a_d, mgh, inertia, 1.0 / fs)
+    if check:
+        z = np.linalg.eigvals(a_d)
+        if np.any(np.abs(z) >= 1) or not k_eff <= MAX_K_EFF_PER_MGH * mgh:
+            eigenvalues = ", ".join(f"{v:.3g}" for v in z)
+            raise ValueError(
+                "the lean is not the sway of a closed-loop inverted pendulum: the "
+                f"estimated loop's eigenvalues ({eigenvalues}) must lie inside the unit "
+                f"circle and K_eff = {k_eff:.3g} N m/rad ({k_eff / mgh:.3g} m g h) be at "
+                f"most {MAX_K_EFF_PER_MGH:g} m g h (pass check=False for the gains regardless)"
+            )
+    return k_eff, b_eff
