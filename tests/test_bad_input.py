@@ -623,3 +623,31 @@ def test_class7_a_com_validation_too_short_for_the_estimators_is_refused():
             seed=1,
             loop={},
         )
+
+
+def test_class3_more_simulation_chunks_than_simulations_give_empty_chunks_with_the_header(
+    tmp_path,
+):
+    # the grid's size is known only after the screen (a job), so run.chunks above it is
+    # not refused at parse time: the empty chunks must gather as the simulate and
+    # gather scripts do (masani2014_simulation_simulate.py / _gather.py)
+    from quietstance.io import write_table
+    from quietstance.simulation import run_plan
+
+    cfg = pd.DataFrame({"pendulum": ["a"], "h": [0.85], "m": [60.0], "inertia": [55.0],
+                        "kp": [100.0], "ki": [100.0], "kd": [200.0], "k": [600.0],
+                        "inv_omega_n": [0.1]})  # fmt: skip
+    plan = simulation_plan(cfg, np.array([[5.0, 5.0, 0.25]]))
+    kwargs = dict(g=9.81, b=5.0, tau=0.08, derivative_n=np.inf, seed=1, stream="demo")
+    kwargs |= dict(dt=0.001, duration=2.0, transient=0.5, differentiator=Differentiator())
+    chunks = 3  # one simulation in three chunks: two empty
+    paths = []
+    for item in range(1, chunks + 1):
+        part = plan[plan["sim_id"] % chunks == item - 1]
+        covariances, _ = run_plan(part, **kwargs)
+        paths.append(tmp_path / f"covariances_{item}-of-{chunks}.csv")
+        write_table(covariances, paths[-1])
+    assert [len(pd.read_csv(p)) for p in paths].count(0) == 2
+    assert all(list(pd.read_csv(p).columns) == list(pd.read_csv(paths[0]).columns) for p in paths)
+    gathered = pd.concat([pd.read_csv(p) for p in paths], ignore_index=True)
+    assert len(gathered) == 72 and gathered["sim_id"].nunique() == 1
