@@ -7,6 +7,7 @@ import shutil
 from pathlib import Path
 
 import pytest
+from _pytest.nodeid import NodeId
 from snakemake_runs import make_workdir, snakemake
 
 
@@ -39,3 +40,7 @@ def pytest_collection_modifyitems(config, items):
         )
         if uses_workflow:
             item.add_marker(pytest.mark.xdist_group("workflow"))
+            # xdist 3.8 names the group by suffixing item._nodeid, which pytest 9.2 no
+            # longer reads (a node's id is item._id): suffix it here, in each worker
+            if hasattr(config, "workerinput") and not item.nodeid.endswith("@workflow"):
+                item._id = NodeId.parse(f"{item.nodeid}@workflow")
