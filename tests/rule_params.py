@@ -88,7 +88,12 @@ def _bump(x: Any, up: bool = True) -> Any:
 
 # String keys with neither an enum nor a sibling of the same kind: values to try.
 STRING_EDITS = {
-    "realdata.hbedb.group_column": ["Gender", "Vision"],
+    "realdata.hbedb.group_column": ["Gender"],
+}
+# Keys that no edit of their own can leave valid, and the edit that must come with them
+# (another group column needs its own groups: refused alone, as it should be).
+COMPANION_EDITS = {
+    "realdata.hbedb.group_column": {"realdata.hbedb.groups": ["F", "M"]},
 }
 # Numbers that must be one of a grid's values: another value of that grid.
 VALUE_EDITS = {

@@ -24,6 +24,7 @@ from pathlib import Path
 import pytest
 import yaml
 from rule_params import (
+    COMPANION_EDITS,
     candidate_edits,
     declared,
     edited,
@@ -144,8 +145,11 @@ def test_every_leaf_key_reruns_exactly_the_rules_that_read_it(small_run, base, t
         siblings = tuple(get(config, parent).values()) if parent else ()
         for candidate in candidate_edits(key, value, siblings):
             plan: list[set[str]] = []
+            new_config = edited(config, key, candidate)
+            for other, value_of_other in COMPANION_EDITS.get(key, {}).items():
+                new_config = edited(new_config, other, value_of_other)
             try:  # the edited workflow, loaded and dry-run in this process
-                new = declared(small_run, edited(config, key, candidate), plan)
+                new = declared(small_run, new_config, plan)
             except Exception:  # refused before any job: try the next edit
                 continue
             break
