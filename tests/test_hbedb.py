@@ -53,14 +53,19 @@ def db():
 
 
 def test_the_shipped_sample_is_what_its_readme_says(db):
-    assert len(db.metadata) == 60 and db.n_found == 15 and len(db.trials) == 15
+    # all four conditions of subjects 1-5 are shipped; the default selection is
+    # Masani et al.'s (eyes open, firm), three trials per subject
+    assert len(db.metadata) == 60 and db.n_found == 60 and len(db.trials) == 15
     assert set(db.trials["Vision"]) == {"Open"} and set(db.trials["Surface"]) == {"Firm"}
     assert db.trials["Subject"].nunique() == 5
+    every = open_hbedb(SAMPLE, vision=["Open", "Closed"], surface=["Firm", "Foam"]).trials
+    assert len(every) == 60
+    assert (every.groupby(["Subject", "Vision", "Surface"]).size() == 3).all()
     assert (db.trials.groupby("Subject")["group"].first() == "Old").sum() == 1
     raw = (SAMPLE / "BDSinfo.txt").read_bytes()
     assert b"\r\n" in raw  # CRLF line ends, read as latin-1
     size = sum(p.stat().st_size for p in SAMPLE.rglob("*") if p.is_file())
-    assert size < 5e6, size
+    assert size < 15e6, size  # the repository's data stay under 15 MB
     assert "CC BY 4.0" in (SAMPLE / "README.md").read_text()
     assert "Attribution" in (SAMPLE / "LICENSE.txt").read_text()
 
@@ -267,8 +272,16 @@ def test_an_unknown_condition_is_refused(key, value):
         open_hbedb(SAMPLE, **{key: value})
 
 
-def test_a_partial_download_is_normal_and_counted(db):
-    assert "15 trial files for 60 metadata rows (45 trials not downloaded)" in db.summary()
+def test_a_partial_download_is_normal_and_counted(db, tmp_path):
+    assert "60 trial files for 60 metadata rows (0 trials not downloaded)" in db.summary()
+    folder = _copy_sample(tmp_path)  # the sample without its eyes-closed and foam trials
+    kept = set(db.trials["Trial"])
+    for path in (folder / "data").iterdir():
+        if path.name.split(".")[0] not in kept:
+            path.unlink()
+    partial = open_hbedb(folder)
+    assert "15 trial files for 60 metadata rows (45 trials not downloaded)" in partial.summary()
+    assert len(partial.trials) == 15
 
 
 def test_a_trial_is_read_in_the_recording_format(db):
@@ -432,7 +445,12 @@ def test_class2_an_empty_group_is_refused_naming_the_line(tmp_path):
 )
 def test_class2_a_condition_in_another_case_is_analysed(tmp_path):
     folder = _copy_sample(tmp_path)
-    _edit_info(folder, lambda t: _subject(t, 2, Vision="open", Surface="FIRM"))
+    def recase(t: pd.DataFrame) -> pd.DataFrame:  # subject 2's eyes-open firm rows only
+        rows = (t["Subject"] == 2) & (t["Vision"] == "Open") & (t["Surface"] == "Firm")
+        return t.assign(Vision=t["Vision"].where(~rows, "open"),
+                        Surface=t["Surface"].where(~rows, "FIRM"))  # fmt: skip
+
+    _edit_info(folder, recase)
     trials = open_hbedb(folder).trials
     assert len(trials) == 15 and set(trials["Vision"]) == {"Open"}
     _edit_info(folder, lambda t: _subject(t, 2, Vision="Opened"))
@@ -578,7 +596,7 @@ def test_class6_case_variants_of_the_databases_names_are_read(tmp_path):
     (folder / "DATA/BDS00002.TXT").write_bytes(gzip.decompress(path.read_bytes()))
     path.unlink()
     db = open_hbedb(folder)
-    assert len(db.trials) == 15 and db.n_found == 15
+    assert len(db.trials) == 15 and db.n_found == 60
     assert {p.name for p in db.trials["path"][:2]} == {"bds00001.TXT.GZ", "BDS00002.TXT"}
     assert len(_measure(folder)) == 15
 
@@ -621,6 +639,7 @@ def test_class6_a_broken_symbolic_link_is_refused(tmp_path, name):
     folder = _copy_sample(tmp_path)
     if name == "data":
         shutil.rmtree(folder / "data")
+    (folder / name).unlink(missing_ok=True)  # the sample ships BDS00016: a link instead
     (folder / name).symlink_to(tmp_path / "gone")
     with pytest.raises(RecordingError) as err:
         open_hbedb(folder)

@@ -124,7 +124,7 @@ def test_realdata_outputs_exist_and_are_sane(small_run):
     claims = pd.read_csv(small_run / "results/claims.csv")
     assert (claims["paper"] == "Masani et al. on real data (HBEDB)").sum() == 6
     log = (small_run / "logs/realdata/hbedb/measure_1-of-2.log").read_text()
-    assert "15 trial files for 60 metadata rows (45 trials not downloaded)" in log
+    assert "60 trial files for 60 metadata rows (0 trials not downloaded); 15 selected" in log
 
 
 def _real_dataset(small_run, folder, damage=None):

@@ -596,7 +596,7 @@
 
 # ------------------------------------------- Masani et al., on real data (the HBEDB)
 # Masani et al.'s statements judged on real force-plate recordings (Santos & Duarte
-# 2016, the shipped sample by default: 15 eyes-open firm trials of 5 subjects), with
+# 2016, the shipped sample's 15 eyes-open firm trials of 5 subjects by default), with
 # the COM estimated from the plate; not the paper's subjects.
 - id: real_copvel_acc_beats_vel_subjects
   paper: Masani et al. on real data (HBEDB)

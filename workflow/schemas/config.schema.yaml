@@ -810,8 +810,8 @@ properties:
             description: >
               The HBEDB folder (BDSinfo.txt, and the trial files there or in data/,
               .txt or .txt.gz); not from the paper. By default the sample shipped in
-              data/hbedb_sample (the 15 eyes-open firm trials of subjects 1-5, with the
-              metadata of all their 60 trials); the full download (1,930 trials) works
+              data/hbedb_sample (all 60 trials of subjects 1-5: the four conditions,
+              three trials each, with their metadata); the full download (1,930 trials) works
               too. The folder is only read: it must not be, contain or lie inside an
               output folder. A relative path resolves against the working directory:
               the checkout for `snakemake -j2` (the README's command and CI's

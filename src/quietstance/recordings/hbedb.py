@@ -173,7 +173,7 @@ def open_hbedb(
     >>> sample = pathlib.Path(quietstance.__file__).parents[2] / "data/hbedb_sample"
     >>> for part in open_hbedb(sample).summary().split(": ", 1)[1].split("; "):
     ...     print(part)
-    15 trial files for 60 metadata rows (45 trials not downloaded)
+    60 trial files for 60 metadata rows (0 trials not downloaded)
     15 selected, of 5 subjects
     not read: BDSinfoCOP.txt, LICENSE.txt, README.md
     """
