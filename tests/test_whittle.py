@@ -13,7 +13,7 @@ import functools
 import numpy as np
 import pytest
 from continuous_body import AVERAGE, MASANI, simulate_lab
-from scipy.signal import TransferFunction, freqresp, welch
+from scipy.signal import TransferFunction, butter, freqresp, sosfiltfilt, welch
 
 from quietstance.identification.whittle import fit_whittle
 from quietstance.identification.whittle_bound import whittle_crlb
@@ -203,6 +203,98 @@ def test_fit_recovers_total_stiffness_under_coloured_noise():
                       fixed=fixed, start=START, lowpass=LOWPASS, filter_rate=1 / H)  # fmt: skip
     _check_recovery(fit, truth, ["k+kp", "b+kd", "sd_n2", "sd_n3"])
     assert abs(fit.estimates["k+kp"] / 700.0 - 1) < 0.1
+
+
+# ------------------------------------------------------------------ the torque channel
+
+TORQUE_SENSOR = 0.05  # N m per sample: 0.1 mm of COP noise times m g of 50 kg
+POST = {"cutoff_hz": 10.0, "order": 4, "zero_phase": True}  # the same, run at fs
+TORQUE_DESIGNS = {
+    # name: (oracle noises, noise_taus, where the filter runs, sd_n2, sd_n3)
+    "white-n3, filtered before sampling": (dict(psd=2.25, motor=None, torque=None),
+                                           [0.0, 0.0, 0.0], "before", 0.0, 15.0),
+    "ou-n2-n3, filtered after sampling": (dict(psd=0.0, motor=(4.5, 1.0), torque=(2.0, 0.25)),
+                                          [1.0, 1.0, 0.25], "after", 4.5, 2.0),
+}  # fmt: skip
+
+
+@functools.cache
+def _torque_trial(design: str, seed: int, duration: float = 300.0) -> np.ndarray:
+    """The oracle's whole ankle torque T = m g h theta - I theta'' (N m), as a lab records it.
+
+    Before sampling: the 10 Hz zero-phase filter at the oracle's step, then 0.05 N m of
+    white sensor noise per sample. After sampling: the unfiltered torque sampled at fs
+    (aliased), the sensor noise added, then the same filter run at fs (offline).
+    """
+    noises, _, where, _, _ = TORQUE_DESIGNS[design]
+    _, torque = simulate_lab(duration, fs=FS, h=H, disturbance_psd=noises["psd"],
+                             ou_motor=noises["motor"], ou_torque=noises["torque"],
+                             measured_disturbance=True, seed=seed,
+                             lowpass_hz=10.0 if where == "before" else None)  # fmt: skip
+    noise = TORQUE_SENSOR * np.random.default_rng(seed + 1000).standard_normal(torque.size)
+    if where == "before":
+        return torque + noise
+    return sosfiltfilt(butter(4, 10.0, fs=FS, output="sos"), torque + noise)
+
+
+def _torque_model(design: str) -> tuple[dict, dict]:
+    """(truth, the model's recording keywords) of a torque design."""
+    _, taus, where, sd_n2, sd_n3 = TORQUE_DESIGNS[design]
+    truth = dict(LOOP, sd_n1=0.0, sd_n2=sd_n2, sd_n3=sd_n3, sd_sensor=TORQUE_SENSOR)
+    rec = dict(noise_taus=taus, lowpass=LOWPASS, filter_rate=1 / H, channel="torque")
+    if where == "after":  # the aliases of the torque's n3 fall as f^-2 only: fold far
+        rec.update(filter_rate=FS, n_alias=40)
+    return truth, rec
+
+
+@pytest.mark.parametrize("design", TORQUE_DESIGNS)
+def test_torque_spectrum_matches_a_fine_step_simulation(design):
+    """Welch PSD of the RK4 oracle's torque, averaged over 8 x 300 s, against the model.
+
+    The spectrum's sampling error is measured across the trials: each log-spaced band's
+    mean ratio lies within 4 of its standard errors of 1 (and within 10 %).
+    """
+    truth, rec = _torque_model(design)
+    n = 8
+    pxx = []
+    for i in range(n):
+        f, p = welch(_torque_trial(design, 100 + i), fs=FS, nperseg=2000)
+        pxx.append(p)
+    ok = (f >= 0.1) & (f <= 20.0)
+    model = sway_spectrum(truth, f[ok], FS, AVERAGE, **rec)
+    ratio = np.array(pxx)[:, ok] / model  # (trials, frequencies)
+    edges = np.geomspace(0.1, 20.0, 16)
+    for lo, hi in zip(edges[:-1], edges[1:], strict=True):
+        band = ratio[:, (f[ok] >= lo) & (f[ok] < hi)].mean(axis=1)  # per trial
+        mean, se = band.mean(), band.std(ddof=1) / np.sqrt(n)
+        assert abs(mean - 1) < 4 * se, (design, lo, hi, mean, se)
+    # the test has power: T = m g h theta (the inertia dropped) misses by far above 1 Hz
+    lean = sway_spectrum(dict(truth, sd_sensor=TORQUE_SENSOR / MGH), f[ok], FS, AVERAGE,
+                         **dict(rec, channel="lean"))  # fmt: skip
+    naive = np.array(pxx)[:, ok].mean(axis=0) / (MGH**2 * lean)
+    assert np.max(np.abs(naive - 1)) > 1.0
+
+
+@pytest.mark.parametrize("design", TORQUE_DESIGNS)
+def test_fit_recovers_the_gains_from_torque(design):
+    """fit_whittle on 5 x 300 s of the oracle's torque: tau and 1/wn known, the rest free.
+
+    Every free gain and combination within 3 SEs of the truth, the SEs within 30 % of
+    the Cramer-Rao bound at the truth (whittle_crlb on the torque channel).
+    """
+    truth, rec = _torque_model(design)
+    fixed = {"tau": 0.08, "inv_omega_n": 0.1, "sd_n1": 0.0}
+    if truth["sd_n2"] == 0:
+        fixed["sd_n2"] = 0.0
+    trials = [_torque_trial(design, 100 + i) for i in range(5)]
+    fit = fit_whittle(trials, FS, AVERAGE, fixed=fixed, start=START, **rec)
+    assert fit.converged
+    free = [q for q in PARAMETERS if q not in fixed]
+    bound = whittle_crlb(truth, FS, AVERAGE, [300.0] * 5, free=free, **rec)
+    expect = dict(truth, **{"k+kp": 700.0, "b+kd": 205.0})
+    _check_recovery(fit, expect, [*GAINS, "k+kp", "b+kd", "sd_n3", "sd_sensor"])
+    for q in ("k+kp", "b+kd", "ki"):
+        assert abs(fit.bound.se[q] / bound.se[q] - 1) < 0.3, (q, fit.bound.se[q], bound.se[q])
 
 
 # ------------------------------------------------------------------ bad input

@@ -2,9 +2,10 @@
 
 Tools layer: imports NumPy, SciPy and :mod:`.whittle_spectrum`; knows no study.
 
-Each trial of recorded lean x (rad, n samples at fs) has its mean removed, is tapered by
-a Tukey window w (``taper``, the fraction tapered: 0.2 by default) and its one-sided
-periodogram taken::
+Each trial of recorded lean x (rad, n samples at fs; or of ankle torque, N m, with
+``channel="torque"``, whose spectrum :mod:`.whittle_spectrum` gives) has its mean
+removed, is tapered by a Tukey window w (``taper``, the fraction tapered: 0.2 by
+default) and its one-sided periodogram taken::
 
     I(f_j) = 2 |sum_t w_t x_t e^{-2 pi i j t / n}|^2 / (fs sum_t w_t^2),   f_j = j fs / n
 
@@ -65,7 +66,7 @@ from .whittle_bound import (
 )
 from .whittle_spectrum import LOG_PARAMETERS, PARAMETERS, SpectrumModel, check_parameters
 
-__all__ = ["DEFAULT_BOUNDS", "DEFAULT_START", "WhittleFit", "fit_whittle"]
+__all__ = ["DEFAULT_BOUNDS", "DEFAULT_START", "TORQUE_SENSOR", "WhittleFit", "fit_whittle"]
 
 FloatArray = NDArray[np.float64]
 
@@ -78,6 +79,10 @@ DEFAULT_BOUNDS = dict(k=(0.0, 3000.0), b=(0.0, 500.0), kp=(0.0, 2000.0), ki=(0.0
                       sd_n1=(1e-9, 1.0), sd_n2=(1e-6, 1e3), sd_n3=(1e-6, 1e3),
                       sd_sensor=(1e-9, 1e-1))  # fmt: skip
 """Bounds of each parameter (the config's gain grid, 0..1000 N m/rad, widened)."""
+
+TORQUE_SENSOR = dict(start=0.05, bounds=(1e-6, 1e3))
+"""The torque channel's ``sd_sensor`` (N m per sample): its first start (0.1 mm of COP
+times m g of 50 kg, about 0.05 N m) and its bounds, in place of the lean's (rad)."""
 
 _SCALE = dict(k=100.0, b=10.0, kp=100.0, ki=100.0, kd=10.0, tau=0.01, inv_omega_n=0.01)
 """The optimiser's unit of each linear parameter (the SDs are fitted as logarithms)."""
@@ -208,8 +213,9 @@ def fit_whittle(
     derivative_n: float = np.inf,
     max_relative_se: float = 0.3,
     seed: int = 0,
+    channel: str = "lean",
 ) -> WhittleFit:
-    """Fit the loop's gains, delay, NMS filter and noise levels to lean trials by Whittle.
+    """Fit the loop's gains, delay, NMS filter and noise levels to sway trials by Whittle.
 
     Minimises the Whittle negative log-likelihood (the module doc) by L-BFGS-B
     (:func:`scipy.optimize.minimize`) on the free parameters, the SDs as logarithms,
@@ -221,7 +227,9 @@ def fit_whittle(
     Parameters
     ----------
     thetas : sequence of array_like
-        Trials of lean (rad) at fs, each >= :data:`MIN_DURATION` s, not constant.
+        Trials of the recorded channel at fs, each >= :data:`MIN_DURATION` s, not
+        constant: lean (rad), or with ``channel="torque"`` the ankle torque (N m; from a
+        force plate m g COP).
     fs : float
         Sampling rate (Hz).
     body : Anthropometry or mapping
@@ -254,6 +262,11 @@ def fit_whittle(
         Relative SE above which a quantity is flagged "not identifiable".
     seed : int, default 0
         Seed of the random starts.
+    channel : {"lean", "torque"}, default "lean"
+        The recorded channel (:func:`~.whittle_spectrum.sway_spectrum`): the torque's
+        spectrum is |m g h + I (2 pi f)^2|^2 times the lean's before the filter and the
+        sampling, and its ``sd_sensor`` is in N m (start and bounds
+        :data:`TORQUE_SENSOR` unless given).
 
     Returns
     -------
@@ -264,7 +277,7 @@ def fit_whittle(
     ValueError or TypeError
         Naming the argument: NaN in a trial, a trial shorter than MIN_DURATION or
         constant (no sway), a body with m g h <= 0, unknown parameter names, a start
-        outside its bounds.
+        outside its bounds, an unknown channel.
 
     See Also
     --------
@@ -289,20 +302,23 @@ def fit_whittle(
     if not free:
         raise ValueError("fixed holds every parameter: nothing to fit")
     const, free, max_rel = _setup(fs, body, noise_taus, lowpass, filter_rate, n_alias,
-                                  derivative_n, free, max_relative_se)  # fmt: skip
+                                  derivative_n, free, max_relative_se, channel)  # fmt: skip
     fs = const["fs"]
     data = trials("thetas", thetas, min_samples=int(np.ceil(MIN_DURATION * fs)))
     for i, x in enumerate(data):
         if np.ptp(x) == 0:
             raise ValueError(f"thetas[{i}] is constant: no sway to fit")
     lim = dict(DEFAULT_BOUNDS)
+    first = dict(DEFAULT_START)
+    if const["channel"] == "torque":
+        lim["sd_sensor"], first["sd_sensor"] = TORQUE_SENSOR["bounds"], TORQUE_SENSOR["start"]
     for k, v in (bounds or {}).items():
         if k not in PARAMETERS:
             raise ValueError(f"bounds has an unknown parameter {k!r}")
         lim[k] = tuple(real(f"bounds['{k}'][{i}]", b, minimum=0) for i, b in enumerate(v))
         if len(lim[k]) != 2 or not lim[k][0] < lim[k][1]:
             raise ValueError(f"bounds['{k}'] must be (low, high) with low < high; got {v!r}")
-    first = {**DEFAULT_START, **check_parameters("start", start or {}, complete=False)}
+    first.update(check_parameters("start", start or {}, complete=False))
     for n in free:
         if not lim[n][0] <= first[n] <= lim[n][1]:
             raise ValueError(f"start['{n}'] = {first[n]:g} lies outside bounds {lim[n]}")
@@ -311,9 +327,7 @@ def fit_whittle(
     tp = real("taper", taper, minimum=0, maximum=1)
     f, p, inflation = _periodograms(data, fs, fband, tp, bool(difference))
     f, counts, power = _bins(f, p, width)
-    model = SpectrumModel(f, **{k: const[k] for k in ("fs", "mgh", "inertia")},
-                          **{k: const[k] for k in ("noise_taus", "lowpass", "filter_rate",
-                                                  "n_alias", "derivative_n")})  # fmt: skip
+    model = SpectrumModel(f, **const)  # const: every argument of the model but f
     diff = 4.0 * np.sin(np.pi * f / fs) ** 2 if difference else np.ones_like(f)
     level = power / (counts * diff)  # the lean's own periodogram, per bin
     problem = _Problem({**first, **fixed_values}, free)
@@ -376,7 +390,7 @@ def _rescaled(model, problem, x0, level, fixed_values, zlo, zhi) -> FloatArray:
     x = x0.copy()
     if "sd_sensor" in problem.free:
         i = problem.free.index("sd_sensor")
-        top = level[-max(1, level.size // 20) :].mean()
+        top = (level / model.post)[-max(1, level.size // 20) :].mean()
         x[i] = np.clip(0.5 * np.log(top * model.fs / 2), zlo[i], zhi[i])
     if noise:
         p = problem.full(x)

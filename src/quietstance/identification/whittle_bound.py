@@ -21,6 +21,7 @@ from .whittle_spectrum import (
     SpectrumModel,
     _lowpass,
     body_constants,
+    check_channel,
     check_parameters,
     check_taus,
 )
@@ -155,7 +156,8 @@ def _ordinates(n: int, fs: float, band: tuple[float, float]) -> FloatArray:
     return f[(f > band[0]) & (f <= band[1])]
 
 
-def _setup(fs, body, noise_taus, lowpass, filter_rate, n_alias, derivative_n, free, max_rel):
+def _setup(fs, body, noise_taus, lowpass, filter_rate, n_alias, derivative_n, free, max_rel,
+           channel="lean"):  # fmt: skip
     fs = real("fs", fs, minimum=0, strict=True)
     mgh, inertia = body_constants(body)
     rate = None if filter_rate is None else real("filter_rate", filter_rate, minimum=0, strict=True)
@@ -163,7 +165,7 @@ def _setup(fs, body, noise_taus, lowpass, filter_rate, n_alias, derivative_n, fr
                  lowpass=_lowpass(lowpass), filter_rate=rate,
                  n_alias=integer("n_alias", n_alias, minimum=0),
                  derivative_n=real("derivative_n", derivative_n, minimum=0, strict=True,
-                                   allow_inf=True))  # fmt: skip
+                                   allow_inf=True), channel=check_channel(channel))  # fmt: skip
     free = names("free", free)
     bad = [n for n in free if n not in PARAMETERS]
     if bad or not free or len(set(free)) != len(free):
@@ -186,6 +188,7 @@ def whittle_crlb(
     n_alias: int = 3,
     derivative_n: float = np.inf,
     max_relative_se: float = 0.3,
+    channel: str = "lean",
 ) -> WhittleBound:
     """Return the Cramer-Rao bound of a design: trials of given durations, no data.
 
@@ -212,6 +215,9 @@ def whittle_crlb(
         The fitted band (Hz); None the module doc's default.
     max_relative_se : float, default 0.3
         Relative SE above which a quantity is "not identifiable".
+    channel : {"lean", "torque"}, default "lean"
+        The recorded channel (:func:`~.whittle_spectrum.sway_spectrum`): the lean, or the
+        ankle torque (N m, m g COP), whose ``params['sd_sensor']`` is in N m.
 
     Returns
     -------
@@ -235,7 +241,7 @@ def whittle_crlb(
     """
     values = check_parameters("params", params)
     const, free, max_rel = _setup(fs, body, noise_taus, lowpass, filter_rate, n_alias,
-                                  derivative_n, free, max_relative_se)  # fmt: skip
+                                  derivative_n, free, max_relative_se, channel)  # fmt: skip
     durations = np.atleast_1d(array("durations", durations, ndim=(0, 1), minimum=0, strict=True))
     if durations.min() < MIN_DURATION:
         raise ValueError(f"every value of durations must be >= {MIN_DURATION} s")
@@ -247,9 +253,7 @@ def whittle_crlb(
     f, counts = np.unique(
         np.concatenate([_ordinates(int(round(t * const["fs"])) - 1, const["fs"], fband)
                         for t in durations]), return_counts=True)  # fmt: skip
-    model = SpectrumModel(f, **{k: const[k] for k in ("fs", "mgh", "inertia")},
-                          **{k: const[k] for k in ("noise_taus", "lowpass", "filter_rate",
-                                                  "n_alias", "derivative_n")})  # fmt: skip
+    model = SpectrumModel(f, **const)  # const: every argument of the model but f
     problem = _Problem(values, free)
     info = _information(model, problem, problem.vector(values), counts * float(reps))
     return _bound(values, free, _inverse(info, free), max_rel, int(counts.sum() * reps))

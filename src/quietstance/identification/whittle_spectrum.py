@@ -31,7 +31,22 @@ and aliases whose weight never exceeds 10^-6 of the unaliased one's are dropped.
 a filter the lean's spectrum falls as f^-4 (white torque noise) and the first omitted
 alias is (K fs)^-4 of the spectrum near fs / 2 relative to it: small, not nil. A filter
 that runs on the sampled data (``filter_rate`` = fs, as a database's authors filter
-offline) weighs the folded spectrum instead.
+offline) weighs the folded spectrum instead, and the sensor noise with it (it is in
+the data the filter runs on): S(f) = W(f) [2 sum_k S_theta(f + k fs) + 2 sd_sensor^2 / fs].
+
+The torque channel (``channel="torque"``) is the ankle torque T (N m) in place of the
+lean. For a rigid inverted pendulum I theta'' = m g h theta - T, so T = (m g h - I s^2)
+theta and the torque's continuous spectrum is::
+
+    S_T(g) = |m g h + I (2 pi g)^2|^2 S_theta(g)
+
+applied inside the alias sum, before the lab's filter and the sampling; the sensor noise
+is then on the torque, ``sd_sensor`` in N m per sample. A force plate gives T = m g COP
+(COP in m, ankle height neglected). Above the loop's band T tends to the torque noise
+n3 itself, whose spectrum is flat (white) or falls as g^-2 (OU): the torque's aliases
+decay only as fast as that, so recorded without a filter before sampling its fold is
+truncated at ``n_alias`` where the data's own band ends (the plate's anti-alias filter),
+not where it is small.
 """
 
 from __future__ import annotations
@@ -47,7 +62,7 @@ from scipy.signal import butter, sosfreqz
 from .._checks import array, integer, real
 from ..models.body import STANDARD_GRAVITY
 
-__all__ = ["PARAMETERS", "body_constants", "sway_spectrum"]
+__all__ = ["CHANNELS", "PARAMETERS", "body_constants", "sway_spectrum"]
 
 FloatArray = NDArray[np.float64]
 
@@ -64,7 +79,19 @@ PARAMETERS = (*GAIN_NAMES, "tau", "inv_omega_n", *NOISE_NAMES, "sd_sensor")
 LOG_PARAMETERS = (*NOISE_NAMES, "sd_sensor")
 """The parameters fitted, and bounded, as their logarithm (amplitudes, > 0)."""
 
+CHANNELS = ("lean", "torque")
+"""The recorded channels: the lean (rad) or the ankle torque (N m, m g COP)."""
+
 _ALIAS_TOL = 1e-6
+
+
+def check_channel(channel: Any) -> str:
+    """Return ``channel``, one of :data:`CHANNELS`, or raise naming ``channel``."""
+    if not isinstance(channel, str):
+        raise TypeError(f"channel must be one of {list(CHANNELS)} (a str); got {channel!r}")
+    if channel not in CHANNELS:
+        raise ValueError(f"channel must be one of {list(CHANNELS)}; got {channel!r}")
+    return channel
 
 
 def body_constants(body: Any, g: float = STANDARD_GRAVITY) -> tuple[float, float]:
@@ -148,10 +175,11 @@ def filter_weight(
 
 
 class SpectrumModel:
-    """The recorded lean's one-sided spectrum at fixed frequencies, for many parameters.
+    """The recorded channel's one-sided spectrum at fixed frequencies, for many parameters.
 
-    Precomputes the alias grid, the filter's weights and the noise shapes, so that a fit
-    evaluates :meth:`log_spectrum` quickly. Private to the Whittle module pair.
+    Precomputes the alias grid, the filter's weights, the torque channel's factor
+    |m g h + I (2 pi g)^2|^2 and the noise shapes, so that a fit evaluates
+    :meth:`spectrum` quickly. Private to the Whittle module pair.
     """
 
     def __init__(
@@ -165,9 +193,10 @@ class SpectrumModel:
         filter_rate: float | None,
         n_alias: int,
         derivative_n: float,
+        channel: str = "lean",
     ) -> None:
         self.f, self.fs, self.mgh, self.inertia = f, fs, mgh, inertia
-        self.derivative_n = derivative_n
+        self.derivative_n, self.channel = derivative_n, check_channel(channel)
         after_sampling = filter_rate is not None and abs(filter_rate - fs) < 1e-9 * fs
         ks = np.arange(-n_alias, n_alias + 1)
         g = f[None, :] + ks[:, None] * fs
@@ -190,6 +219,8 @@ class SpectrumModel:
             else:
                 shapes.append(2.0 * tc / (1.0 + (2.0 * np.pi * g.ravel() * tc) ** 2))
         self.noise_shape = np.array(shapes) * self.weight  # (3, n) per unit SD^2
+        if self.channel == "torque":  # T = (m g h - I s^2) theta
+            self.noise_shape *= np.abs(mgh - inertia * self.s**2) ** 2
 
     def responses(self, p: Mapping[str, float]) -> FloatArray:
         """|H_theta_ni|^2 of the three noises at ``self.s``, shape (3, n).
@@ -215,10 +246,10 @@ class SpectrumModel:
         return np.stack([np.abs(neural) ** 2 * inv_delta2, nms2 * inv_delta2, inv_delta2])
 
     def spectrum(self, p: Mapping[str, float]) -> FloatArray:
-        """One-sided recorded spectrum (rad^2/Hz) at ``self.f`` for parameters ``p``."""
+        """One-sided recorded spectrum (rad^2/Hz or N^2 m^2/Hz) at ``self.f``."""
         sd2 = np.array([p[name] ** 2 for name in NOISE_NAMES])
         total = (sd2 @ (self.responses(p) * self.noise_shape)).reshape(self.shape)
-        return 2.0 * total.sum(axis=0) * self.post + 2.0 * p["sd_sensor"] ** 2 / self.fs
+        return (2.0 * total.sum(axis=0) + 2.0 * p["sd_sensor"] ** 2 / self.fs) * self.post
 
 
 def check_parameters(name: str, params: Any, *, complete: bool = True) -> dict[str, float]:
@@ -261,15 +292,17 @@ def sway_spectrum(
     filter_rate: float | None = None,
     n_alias: int = 3,
     derivative_n: float = np.inf,
+    channel: str = "lean",
 ) -> FloatArray:
-    """Return the model's one-sided PSD of the recorded lean (rad^2/Hz) at frequencies f.
+    """Return the model's one-sided PSD of the recorded lean or torque at frequencies f.
 
     Parameters
     ----------
     params : mapping of str to float
         Every name of :data:`PARAMETERS`: the gains k, b, kp, ki, kd (N m/rad, N m s/rad,
         N m/rad, N m/(rad s), N m s/rad), tau and inv_omega_n (s), the noise SDs sd_n1
-        (rad), sd_n2 and sd_n3 (N m), and sd_sensor (rad per sample).
+        (rad), sd_n2 and sd_n3 (N m), and sd_sensor (per sample, in the channel's unit:
+        rad for the lean, N m for the torque).
     f : array_like of float
         Frequencies (Hz), each in (0, fs / 2].
     fs : float
@@ -285,23 +318,30 @@ def sway_spectrum(
     filter_rate : float or None, default None
         The rate the digital filter runs at (Hz): None the analog Butterworth, above fs
         the filter of a body simulated at that rate and filtered before sampling (as
-        ``lab_record`` at dt = 1 / filter_rate), equal to fs a filter of the sampled data.
+        ``lab_record`` at dt = 1 / filter_rate), equal to fs a filter of the sampled data
+        (sensor noise included, as a database's authors filter offline).
     n_alias : int, default 3
         Folds kept on either side (the module doc gives the truncation).
     derivative_n : float, default inf
         The D-term's filter coefficient N (rad/s); inf the ideal derivative.
+    channel : {"lean", "torque"}, default "lean"
+        The recorded channel: the lean theta (rad), or the ankle torque T (N m; from a
+        force plate T = m g COP), T = (m g h - I s^2) theta, whose continuous spectrum
+        |m g h + I (2 pi g)^2|^2 S_theta(g) is folded and filtered as the lean's.
 
     Returns
     -------
     ndarray of float, shape of ``f``
-        S(f) = 2 sum_k W(f + k fs) sum_i |H_theta_ni|^2 S_ni (f + k fs) + 2 sd_sensor^2 / fs
-        (the module doc), rad^2/Hz.
+        S(f) = 2 sum_k W(f + k fs) A(f + k fs) sum_i |H_theta_ni|^2 S_ni (f + k fs)
+        + 2 sd_sensor^2 / fs (the module doc), A = 1 for the lean (rad^2/Hz) and
+        |m g h + I (2 pi g)^2|^2 for the torque (N^2 m^2/Hz).
 
     Raises
     ------
     ValueError or TypeError
         Naming the argument: a parameter missing, negative or NaN; f outside (0, fs/2];
-        a body with m g h <= 0; noise_taus not three values >= 0; a bad lowpass.
+        a body with m g h <= 0; noise_taus not three values >= 0; a bad lowpass; an
+        unknown channel.
 
     See Also
     --------
@@ -317,6 +357,15 @@ def sway_spectrum(
     ...                   lowpass={"cutoff_hz": 10.0, "order": 4})
     >>> bool(s[0] > s[1] > s[2]), float(s[2] / (2 * 2e-5**2 / 100.0)).__round__(2)
     (True, 1.0)
+
+    The torque at 0.1 Hz is (m g h + I (0.2 pi)^2) = 513.1 N m/rad times the lean, in
+    amplitude (no fold: unfiltered, the torque's white n3 aliases undiminished):
+
+    >>> kw = dict(noise_taus=[0, 0, 0], n_alias=0)
+    >>> t = sway_spectrum(dict(p, sd_sensor=0.0), [0.1], 100.0, body, channel="torque", **kw)
+    >>> lean = sway_spectrum(dict(p, sd_sensor=0.0), [0.1], 100.0, body, **kw)
+    >>> round(float(np.sqrt(t[0] / lean[0])), 1)
+    513.1
     """
     p = check_parameters("params", params)
     fs = real("fs", fs, minimum=0, strict=True)
@@ -329,5 +378,6 @@ def sway_spectrum(
         np.atleast_1d(f).ravel(), fs, mgh, inertia, check_taus(noise_taus),
         _lowpass(lowpass), rate, integer("n_alias", n_alias, minimum=0),
         real("derivative_n", derivative_n, minimum=0, strict=True, allow_inf=True),
+        check_channel(channel),
     )  # fmt: skip
     return model.spectrum(p).reshape(f.shape)
