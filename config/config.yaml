@@ -268,3 +268,25 @@ identification:
     - {kind: stiffness, value: 1.47, source: "K + Kp, perturbed (Pasma et al. 2017)"}
     - {kind: damping, value: 0.885, source: "B + Kd, perturbed (Pasma et al. 2017)"}
   chunks: 2  # jobs the subjects are split into
+  # --- (ours) the HBEDB by spectral maximum likelihood: the whole loop fitted by Whittle
+  # to each subject and condition (realdata.hbedb's folder, groups, COM estimator, bounds
+  # and trial cut); tau held at loop.tau, 1/wn at the cohort's groups' mean
+  realdata_ml:
+    vision: [Open, Closed]  # the conditions fitted
+    surface: [Firm, Foam]
+    subjects: []  # the subjects fitted (their ids); every one if empty
+    # the plate's readings: torque (m g COP) and lean (the COM estimate over h)
+    signals: [torque, lean]
+    # population (tau and 1/wn held, Masani's noise amplitudes and the gains free) and
+    # free (everything free: what a force plate cannot tell)
+    readings: [population, free]
+    trial_readings: [population]  # readings also fitted to each trial (test-retest)
+    # the HBEDB's filter (Santos & Duarte 2016), applied by its authors to the sampled
+    # data (the spectrum's filter runs at the trials' rate)
+    lowpass: {cutoff_hz: 10.0, order: 4, zero_phase: true}
+    starts: {population: 4, free: 2, trial: 1}  # optimiser starts per fit (trial: from the pooled)
+    max_relative_se: 0.3  # Cramer-Rao relative SE above which a quantity is not identifiable
+    icc_kind: ICC(1,1)  # repeated trials of one person: one-way random, absolute agreement
+    alpha: 0.05  # 1 - the intervals' level (ICC)
+    seed: 20160103  # root seed of the random starts
+    chunks: 4  # jobs the subject x condition units are split into

@@ -424,6 +424,46 @@ def _claim_r() -> pd.DataFrame:
                          "r": [0.7, 0.9]})  # fmt: skip
 
 
+def _icc_table() -> pd.DataFrame:
+    x = RNG(0).normal(0.0, 1.0, (4, 3)) + np.arange(4)[:, None]
+    return pd.DataFrame([(i, j, x[i, j]) for i in range(4) for j in range(3)],
+                        columns=["t", "r", "x"])  # fmt: skip
+
+
+def _ml_units() -> pd.DataFrame:
+    from quietstance.studies.identification.realdata_ml import hbedb_ml_units
+
+    return hbedb_ml_units(_hbedb())
+
+
+def _ml_fits(fit: str) -> pd.DataFrame:
+    """Fit rows of K + Kp: 3 subjects, eyes open and closed, 3 trials (or pooled)."""
+    rows = []
+    for s in "123":
+        for v in ("Open", "Closed"):
+            for j in range(3 if fit == "trial" else 1):
+                e = 600.0 + 100 * int(s) + 10 * j + (30 if v == "Closed" else 0)
+                rows.append(dict(subject=s, vision=v, surface="Firm", signal="torque",
+                                 reading="population", fit=fit,
+                                 trial=f"T{s}{v}{j}" if fit == "trial" else "pooled",
+                                 quantity="k+kp", estimate=e, se=10.0, status="identified",
+                                 normalised_estimate=e / 500, normalised_se=0.02,
+                                 relative_se=0.02))  # fmt: skip
+    return pd.DataFrame(rows)
+
+
+def _ml_differences() -> pd.DataFrame:
+    from quietstance.studies.identification.realdata_ml_tables import vision_differences
+
+    return vision_differences(_ml_fits("pooled"))
+
+
+def _ml_summary() -> pd.DataFrame:
+    from quietstance.studies.identification.realdata_ml_tables import identifiability_summary
+
+    return identifiability_summary(_ml_fits("pooled"))
+
+
 def _hbedb_measures() -> pd.DataFrame:
     cols = ["cop_disp_rms_mm", "com_disp_rms_mm", "cop_vel_rms_mm_s", "com_vel_rms_mm_s",
             "com_acc_f_rms_mm_s2", "dcom_acc_f_rms_mm_s3"]  # fmt: skip
@@ -799,6 +839,39 @@ VALID: dict[str, Callable[[], dict[str, Any]]] = {
         table=pd.DataFrame(
             {"model": 1, "estimator": "CR", "quantity": "k_eff", "normalised": [1.1, 1.3, 1.2]}
         )  # fmt: skip
+    ),
+    # --- the HBEDB by ML
+    "stats_icc.icc": lambda: dict(table=_icc_table(), target="t", rater="r", value="x"),
+    "studies.identification.realdata_ml.hbedb_ml_units": lambda: dict(db=_hbedb()),
+    "studies.identification.realdata_ml.fit_hbedb_ml": lambda: dict(
+        db=_hbedb(),
+        units=_ml_units(),
+        signals=["lean"],
+        readings=["population"],
+        trial_readings=[],
+        tau=0.08,
+        inv_omega_n=0.1,
+        noise_taus=[100.0, 100.0, 0.25],
+        lowpass=None,
+        com_estimator="lowpass",
+        discard_s=0.5,
+        min_duration=10.0,
+        starts={"population": 1},
+    ),  # fmt: skip
+    "studies.identification.realdata_ml_tables.retest_agreement": lambda: dict(
+        table=_ml_fits("trial")
+    ),
+    "studies.identification.realdata_ml_tables.vision_differences": lambda: dict(
+        table=_ml_fits("pooled")
+    ),
+    "studies.identification.realdata_ml_tables.vision_paired_tests": lambda: dict(
+        differences=_ml_differences()
+    ),
+    "studies.identification.realdata_ml_tables.identifiability_summary": lambda: dict(
+        table=_ml_fits("pooled")
+    ),
+    "studies.identification.realdata_ml_tables.identifiability_note": lambda: dict(
+        summary=_ml_summary()
     ),
     "studies.identification.synthetic.changed_subjects": lambda: dict(
         default=_gains_table(), variant=_gains_table().assign(k=[600.0, 750.0])
@@ -1293,6 +1366,7 @@ SKIP: dict[str, str] = {
             "identification.gram.FitSetup",
             "identification.whittle.WhittleFit",
             "identification.whittle_bound.WhittleBound",
+            "stats_icc.ICCResult",
             "models.body.Anthropometry",
             "models.scalar.ScalarNoise",
             "models.scalar.ScalarSimulation",

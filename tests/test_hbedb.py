@@ -445,6 +445,7 @@ def test_class2_an_empty_group_is_refused_naming_the_line(tmp_path):
 )
 def test_class2_a_condition_in_another_case_is_analysed(tmp_path):
     folder = _copy_sample(tmp_path)
+
     def recase(t: pd.DataFrame) -> pd.DataFrame:  # subject 2's eyes-open firm rows only
         rows = (t["Subject"] == 2) & (t["Vision"] == "Open") & (t["Surface"] == "Firm")
         return t.assign(Vision=t["Vision"].where(~rows, "open"),

@@ -416,6 +416,33 @@
   caption: workflow/report/identification_hbedb.rst
   status: built
 
+# --- (ours) the HBEDB by spectral maximum likelihood
+- id: identification-hbedb-ml
+  paper: Identification (both)
+  figure: (ours) HBEDB by ML
+  title: the whole loop by Whittle ML on each HBEDB subject and condition, 95 % intervals over m g h beside published values; test-retest ICCs, eyes closed vs open, what a force plate identifies
+  rules: [identification_realdata_ml_fit, identification_realdata_ml_summarise, identification_realdata_ml_plot]
+  compute:
+    - quietstance.studies.identification.realdata_ml.hbedb_ml_units
+    - quietstance.studies.identification.realdata_ml.fit_hbedb_ml
+    - quietstance.studies.identification.realdata_ml_tables.retest_agreement
+    - quietstance.studies.identification.realdata_ml_tables.vision_differences
+    - quietstance.studies.identification.realdata_ml_tables.vision_paired_tests
+    - quietstance.studies.identification.realdata_ml_tables.identifiability_summary
+    - quietstance.studies.identification.realdata_ml_tables.identifiability_note
+  plot: quietstance.studies.identification.realdata_ml_plots.plot_realdata_ml
+  outputs:
+    - results/identification/figures/hbedb_ml.png
+    - results/identification/figures/hbedb_ml.pdf
+    - results/identification/tables/hbedb_ml.csv
+    - results/identification/tables/hbedb_ml_icc.csv
+    - results/identification/tables/hbedb_ml_vision.csv
+    - results/identification/tables/hbedb_ml_vision_tests.csv
+    - results/identification/tables/hbedb_ml_identifiability.csv
+    - results/identification/tables/hbedb_ml_identifiable.md
+  caption: workflow/report/identification_hbedb_ml.rst
+  status: built (real data; no truth)
+
 - id: claims
   paper: both
   figure: claims

@@ -177,8 +177,8 @@ Identification (:mod:`quietstance.identification`)
    identification.scalar.scalar_ols_estimate         -- scalar OLS
    identification.scalar.scalar_ols_expected         -- the OLS bias, Eq. (17)
 
-Statistics (:mod:`quietstance.stats`, :mod:`quietstance.stats_batch`)
----------------------------------------------------------------------
+Statistics (:mod:`quietstance.stats`, :mod:`quietstance.stats_batch`, :mod:`quietstance.stats_icc`)
+----------------------------------------------------------------------------------------------------
 
 .. autosummary::
 
@@ -194,6 +194,9 @@ Statistics (:mod:`quietstance.stats`, :mod:`quietstance.stats_batch`)
    stats_batch.wilcoxon_batch  -- Wilcoxon signed-rank, batched (as SciPy)
    stats_batch.friedman_batch  -- Friedman, batched (as SciPy)
    stats_batch.expected_peak   -- expected largest excursion (Rice)
+   stats_icc.icc               -- Shrout & Fleiss ICC, F test and interval
+   stats_icc.ICCResult         -- one ICC, its test, interval, mean squares
+   stats_icc.ICC_KINDS         -- the six forms, S&F's and McGraw & Wong's names
 
 Support
 -------
@@ -320,6 +323,14 @@ Identification from sway (:mod:`quietstance.studies.identification`)
    studies.identification.plots.plot_scatter              -- identified vs true
    studies.identification.plots.plot_groups               -- the group difference found
    studies.identification.plots.plot_realdata             -- the HBEDB figure
+   studies.identification.realdata_ml.hbedb_ml_units                -- HBEDB subject x condition
+   studies.identification.realdata_ml.fit_hbedb_ml                  -- Whittle ML, pooled, per trial
+   studies.identification.realdata_ml_tables.retest_agreement       -- test-retest ICC
+   studies.identification.realdata_ml_tables.vision_differences     -- eyes closed - open, z
+   studies.identification.realdata_ml_tables.vision_paired_tests    -- paired t across subjects
+   studies.identification.realdata_ml_tables.identifiability_summary -- fits that identify each
+   studies.identification.realdata_ml_tables.identifiability_note   -- what a plate identifies
+   studies.identification.realdata_ml_plots.plot_realdata_ml        -- the HBEDB ML figure
 
 The workflow's configuration (:mod:`quietstance.studies.config`)
 ----------------------------------------------------------------

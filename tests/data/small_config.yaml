@@ -233,3 +233,20 @@ identification:
   references:
     - {kind: stiffness, value: 1.0, source: "m g h"}
   chunks: 2
+  # the HBEDB by ML: three subjects, eyes open and closed on the firm surface, the torque
+  # reading, one start per fit (the full config: every subject, four conditions, both
+  # readings, 4 starts)
+  realdata_ml:
+    vision: [Open, Closed]
+    surface: [Firm]
+    subjects: ["1", "2", "4"]
+    signals: [torque]
+    readings: [population]
+    trial_readings: [population]
+    lowpass: {cutoff_hz: 10.0, order: 4, zero_phase: true}
+    starts: {population: 1, free: 1, trial: 1}
+    max_relative_se: 0.3
+    icc_kind: ICC(1,1)
+    alpha: 0.05
+    seed: 7
+    chunks: 2

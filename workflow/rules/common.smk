@@ -148,13 +148,14 @@ HBEDB = REALDATA["hbedb"]
 HBEDB_SOURCE = os.path.expanduser(HBEDB["source"])
 
 
-def hbedb_selection():
-    """The HBEDB folder opened at parse time (a bad folder stops the run before any job)."""
+def hbedb_selection(conditions=HBEDB, where="realdata.hbedb"):
+    """The HBEDB folder opened at parse time (a bad folder stops the run before any job),
+    with the vision and surface of `conditions` (the config block at key `where`)."""
     try:
         db = open_hbedb(
             HBEDB_SOURCE,
-            vision=HBEDB["vision"],
-            surface=HBEDB["surface"],
+            vision=conditions["vision"],
+            surface=conditions["surface"],
             group_column=HBEDB["group_column"],
             groups=HBEDB["groups"],
             plausibility=Plausibility(**plain(HBEDB["plausibility"])),
@@ -162,12 +163,13 @@ def hbedb_selection():
     except (RecordingError, ValueError) as exc:
         # a selection the data refuse names its own key; anything else, the folder's
         key = getattr(exc, "argument", "source")
-        raise WorkflowError(f"config key 'realdata.hbedb.{key}': {exc}") from None
+        block = where if key in ("vision", "surface") else "realdata.hbedb"
+        raise WorkflowError(f"config key '{block}.{key}': {exc}") from None
     empty = empty_selection(db, HBEDB["group_column"])
     if empty:
         raise WorkflowError(
-            "Invalid configuration: config keys 'realdata.hbedb.vision' "
-            f"{HBEDB['vision']} and 'realdata.hbedb.surface' {HBEDB['surface']} select "
+            f"Invalid configuration: config keys '{where}.vision' "
+            f"{conditions['vision']} and '{where}.surface' {conditions['surface']} select "
             f"nothing in 'realdata.hbedb.source' ({HBEDB_SOURCE}): {empty}"
         )
     return db

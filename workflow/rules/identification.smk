@@ -284,3 +284,161 @@ rule identification_realdata_plot:
         dpi=dpi(IDENT),
     script:
         "../scripts/identification_realdata_plot.py"
+
+
+# ---------------------------------------------------------------------------------
+# The HBEDB by spectral maximum likelihood (identification.realdata_ml): the whole
+# loop fitted by Whittle to each subject and condition of the force plate, its trials
+# pooled and one by one; test-retest ICCs, eyes closed vs open, what is identifiable.
+# fit (scattered over subject x condition) -> summarise -> plot.
+
+HBEDB_ML = IDENT["realdata_ml"]
+# every condition the block selects, from realdata.hbedb's folder, groups and bounds,
+# of the subjects it names (all if none)
+HBEDB_ML_DB = hbedb_selection(HBEDB_ML, "identification.realdata_ml")
+HBEDB_ML_TRIALS = HBEDB_ML_DB.trials.assign(
+    subject=HBEDB_ML_DB.trials["Subject"].astype(str)
+)
+HBEDB_ML_SUBJECTS = [str(s) for s in HBEDB_ML["subjects"]]
+if sorted(set(HBEDB_ML_SUBJECTS) - set(HBEDB_ML_TRIALS["subject"])):
+    raise WorkflowError(
+        "Invalid configuration: config key 'identification.realdata_ml.subjects' has "
+        f"{sorted(set(HBEDB_ML_SUBJECTS) - set(HBEDB_ML_TRIALS['subject']))}, with no "
+        f"selected trial in 'realdata.hbedb.source' ({HBEDB_SOURCE})"
+    )
+if HBEDB_ML_SUBJECTS:
+    HBEDB_ML_TRIALS = HBEDB_ML_TRIALS[
+        HBEDB_ML_TRIALS["subject"].isin(HBEDB_ML_SUBJECTS)
+    ]
+HBEDB_ML_FILES = [
+    os.path.join(HBEDB_SOURCE, "BDSinfo.txt"),
+    *map(str, HBEDB_ML_TRIALS["path"]),
+]
+HBEDB_ML_CONTENTS = file_contents(HBEDB_ML_FILES, HBEDB_SOURCE)
+HBEDB_ML_UNITS = len(HBEDB_ML_TRIALS.groupby(["subject", "Vision", "Surface"]))
+# the population's NMS time constant: the cohort's groups' mean 1/wn, weighted by size
+HBEDB_ML_INV_OMEGA_N = sum(
+    float(g["n"]) * float(g["gains"]["inv_omega_n"][0])
+    for g in MASANI_EXP["groups"].values()
+) / sum(float(g["n"]) for g in MASANI_EXP["groups"].values())
+
+
+scattergather:
+    identification_hbedb_ml=int(HBEDB_ML["chunks"]),
+
+
+check_scatter(
+    "identification_hbedb_ml",
+    "identification.realdata_ml.chunks",
+    HBEDB_ML_UNITS,
+    "subject x condition units of the HBEDB selection",
+)
+
+
+HBEDB_ML_OUTPUTS = [
+    f"{IDENT_DIR}/tables/hbedb_ml.csv",
+    f"{IDENT_DIR}/tables/hbedb_ml_icc.csv",
+    f"{IDENT_DIR}/tables/hbedb_ml_vision.csv",
+    f"{IDENT_DIR}/tables/hbedb_ml_vision_tests.csv",
+    f"{IDENT_DIR}/tables/hbedb_ml_identifiability.csv",
+    f"{IDENT_DIR}/tables/hbedb_ml_identifiable.md",
+    *expand(f"{IDENT_DIR}/figures/hbedb_ml.{{ext}}", ext=["png", "pdf"]),
+]
+IDENTIFICATION_OUTPUTS += HBEDB_ML_OUTPUTS
+
+
+rule identification_realdata_ml_fit:
+    input:
+        metadata=HBEDB_ML_FILES[0],
+        trials=HBEDB_ML_FILES[1:],
+    output:
+        fits=f"{IDENT_DIR}/tables/chunks/hbedb_ml_{{scatteritem}}.csv",
+    log:
+        "logs/identification/realdata_ml_fit_{scatteritem}.log",
+    benchmark:
+        "benchmarks/identification/realdata_ml_fit_{scatteritem}.tsv"
+    wildcard_constraints:
+        scatteritem=r"\d+-of-\d+",
+    conda:
+        QUIETSTANCE_ENV
+    threads: 1
+    params:
+        contents=HBEDB_ML_CONTENTS,
+        selection=plain(
+            {k: HBEDB[k] for k in ("group_column", "groups", "com_estimator")}
+        ),
+        analysis=plain(
+            {k: HBEDB["analysis"][k] for k in ("discard_s", "min_duration_s")}
+        ),
+        plausibility=plain(HBEDB["plausibility"]),
+        ml=plain(
+            {
+                k: HBEDB_ML[k]
+                for k in (
+                    "vision",
+                    "surface",
+                    "subjects",
+                    "signals",
+                    "readings",
+                    "trial_readings",
+                    "lowpass",
+                    "starts",
+                    "max_relative_se",
+                    "seed",
+                )
+            }
+        ),
+        tau=float(config["loop"]["tau"]),
+        inv_omega_n=HBEDB_ML_INV_OMEGA_N,
+        noise_taus=[float(t) for t in MASANI_EXP["noise_time_constants"]],
+    script:
+        "../scripts/identification_realdata_ml_fit.py"
+
+
+rule identification_realdata_ml_summarise:
+    input:
+        fits=gather.identification_hbedb_ml(
+            f"{IDENT_DIR}/tables/chunks/hbedb_ml_{{scatteritem}}.csv"
+        ),
+    output:
+        fits=f"{IDENT_DIR}/tables/hbedb_ml.csv",
+        icc=f"{IDENT_DIR}/tables/hbedb_ml_icc.csv",
+        vision=f"{IDENT_DIR}/tables/hbedb_ml_vision.csv",
+        vision_tests=f"{IDENT_DIR}/tables/hbedb_ml_vision_tests.csv",
+        identifiability=f"{IDENT_DIR}/tables/hbedb_ml_identifiability.csv",
+        note=f"{IDENT_DIR}/tables/hbedb_ml_identifiable.md",
+    log:
+        "logs/identification/realdata_ml_summarise.log",
+    benchmark:
+        "benchmarks/identification/realdata_ml_summarise.tsv"
+    conda:
+        QUIETSTANCE_ENV
+    params:
+        icc=plain({k: HBEDB_ML[k] for k in ("icc_kind", "alpha")}),
+        max_relative_se=float(HBEDB_ML["max_relative_se"]),
+    script:
+        "../scripts/identification_realdata_ml_summarise.py"
+
+
+rule identification_realdata_ml_plot:
+    input:
+        fits=rules.identification_realdata_ml_summarise.output.fits,
+    output:
+        png=report(
+            f"{IDENT_DIR}/figures/hbedb_ml.png",
+            caption="../report/identification_hbedb_ml.rst",
+            category="Identification (ours)",
+            subcategory="Real recordings (HBEDB)",
+        ),
+        pdf=f"{IDENT_DIR}/figures/hbedb_ml.pdf",
+    log:
+        "logs/identification/realdata_ml_plot.log",
+    benchmark:
+        "benchmarks/identification/realdata_ml_plot.tsv"
+    conda:
+        QUIETSTANCE_ENV
+    params:
+        references=plain(IDENT["references"]),
+        dpi=dpi(IDENT),
+    script:
+        "../scripts/identification_realdata_ml_plot.py"

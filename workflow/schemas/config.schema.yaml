@@ -933,7 +933,7 @@ properties:
       noise.
     type: object
     additionalProperties: false
-    required: [seed, fs, recording, n_trials, durations, transient, designs, white_sd_n3, sensors, default_sensors, model1, model2, identifiable_se, variant, min_group_size, references, chunks]
+    required: [seed, fs, recording, n_trials, durations, transient, designs, white_sd_n3, sensors, default_sensors, model1, model2, identifiable_se, variant, min_group_size, references, chunks, realdata_ml]
     properties:
       seed: {description: "Root seed of the simulations and the sensor noise; not from the paper.", type: integer, minimum: 0, default: 20210301}
       fs:
@@ -1164,6 +1164,137 @@ properties:
           - {kind: stiffness, value: 1.47, source: "K + Kp, perturbed (Pasma et al. 2017)"}
           - {kind: damping, value: 0.885, source: "B + Kd, perturbed (Pasma et al. 2017)"}
       chunks: {description: "Scatter jobs of the subjects (a workflow knob, not from the paper); results do not depend on it.", type: integer, minimum: 1, maximum: 1000, default: 2}
+      # --- (ours) the HBEDB by spectral maximum likelihood
+      realdata_ml:
+        description: >
+          The HBEDB by spectral maximum likelihood (not from the paper: ours, issue 22's
+          real data). Masani et al.'s whole loop (the five gains, tau, 1/wn, the
+          amplitudes of the three coloured noises with the time constants of
+          masani2014.experiment.noise_time_constants, white sensor noise) fitted by
+          Whittle (quietstance.identification.whittle.fit_whittle) to each subject and
+          condition of realdata.hbedb's folder, its trials pooled and each trial alone
+          (test-retest), with the body from the metadata's anthropometry (Weight kg,
+          Height cm); realdata.hbedb's groups, COM estimator, plausibility bounds and
+          trial cut (analysis.discard_s, min_duration_s) apply. tau is held at
+          loop.tau and 1/wn at the mean of the cohort's groups (masani2014.experiment.
+          groups.*.gains.inv_omega_n, weighted by n) in the population reading.
+        type: object
+        additionalProperties: false
+        required: [vision, surface, subjects, signals, readings, trial_readings, lowpass, starts, max_relative_se, icc_kind, alpha, seed, chunks]
+        properties:
+          vision:
+            description: "Vision conditions fitted, Open and/or Closed (the HBEDB's, Santos & Duarte 2016); not from the paper (Masani et al. recorded eyes open only)."
+            type: array
+            items: {enum: [Open, Closed]}
+            minItems: 1
+            uniqueItems: true
+            default: [Open, Closed]
+          surface:
+            description: "Surfaces fitted, Firm and/or Foam (the HBEDB's); not from the paper (Masani et al.'s subjects stood on a firm plate)."
+            type: array
+            items: {enum: [Firm, Foam]}
+            minItems: 1
+            uniqueItems: true
+            default: [Firm, Foam]
+          subjects:
+            description: >
+              The subjects fitted, by their metadata ids (BDSinfo.txt's Subject, as text:
+              "1", "2", ...); every subject of the selection if empty. Not from the
+              paper: a workflow knob for a full download (163 subjects, 652 subject x
+              condition units of about a minute each); an id with no selected trial is
+              refused before any job.
+            type: array
+            items: {type: string, minLength: 1}
+            uniqueItems: true
+            default: []
+          signals:
+            description: >
+              The force plate's readings fitted; not from the paper. "torque": the ankle
+              torque M g COP (N m; M the metadata's Weight, COP the file's COPx in cm /
+              100), fitted as fit_whittle's torque channel (|m g h + I w^2|^2 times the
+              lean's spectrum, white sensor noise on the COP's torque). "lean": the
+              lean from the COM estimate (realdata.hbedb.com_estimator) over h (rad),
+              white sensor noise on the lean. The low-pass COM estimate is the torque
+              over m g h + I w^2, so the two carry one spectrum and differ in where the
+              model puts the sensor noise: the torque's is the plate's own.
+            type: array
+            items: {enum: [torque, lean]}
+            minItems: 1
+            uniqueItems: true
+            default: [torque, lean]
+          readings:
+            description: >
+              Which parameters the pooled fits estimate; not from the paper.
+              "population": tau and 1/wn held at the population's values (above), the
+              five gains, the three noise amplitudes and the sensor noise free (issue
+              22's design "Masani's coloured noise, tau and 1/wn known, noise amplitudes
+              free"). "free": everything estimated, to show what the plate cannot tell.
+            type: array
+            items: {enum: [population, free]}
+            minItems: 1
+            uniqueItems: true
+            default: [population, free]
+          trial_readings:
+            description: "Readings also fitted to each trial alone, for the test-retest ICCs; each must be in readings (may be empty); not from the paper."
+            type: array
+            items: {enum: [population, free]}
+            uniqueItems: true
+            default: [population]
+          lowpass:
+            description: >
+              The HBEDB's filter, which its authors applied to the sampled signals
+              before publishing (Santos & Duarte 2016, PeerJ 4:e2648, and the database's
+              PhysioNet description, doi:10.13026/C2WW2W: 100 Hz, low-pass filtered at
+              10 Hz, a 4th-order zero-lag Butterworth; data/hbedb_sample/README.md); not
+              from the paper. The model's spectrum applies it at the trials' own rate
+              (fit_whittle's filter_rate = fs: a digital filter of the sampled data,
+              after the aliasing); "zero-lag" is read as forward and backward (squared
+              magnitude), as identification.recording.lowpass.
+            type: object
+            additionalProperties: false
+            required: [cutoff_hz, order, zero_phase]
+            properties:
+              cutoff_hz: {description: "Cutoff (Hz), below the trials' fs / 2; not from the paper: the HBEDB's 10 Hz (Santos & Duarte 2016).", type: number, exclusiveMinimum: 0, default: 10.0}
+              order: {description: "Butterworth order (of each pass when zero-phase); not from the paper: the HBEDB's 4 (Santos & Duarte 2016).", type: integer, minimum: 1, maximum: 12, default: 4}
+              zero_phase: {description: "Forward and backward (the HBEDB's zero-lag filter, Santos & Duarte 2016) or once forward; not from the paper.", type: boolean, default: true}
+            default: {cutoff_hz: 10.0, order: 4, zero_phase: true}
+          starts:
+            description: >
+              Optimiser starts of each fit (fit_whittle's n_starts: the first at
+              Masani's average loop, the others drawn within the bounds, seeded); not
+              from the paper. population and free: the pooled fits of each reading;
+              trial: each trial's fit, whose first start is its unit's pooled estimate
+              (1: the trials are read around the pooled optimum).
+            type: object
+            additionalProperties: false
+            required: [population, free, trial]
+            properties:
+              population: {description: "Starts of a pooled population-reading fit; not from the paper.", type: integer, minimum: 1, maximum: 100, default: 4}
+              free: {description: "Starts of a pooled free-reading fit (eleven parameters: the slowest); not from the paper.", type: integer, minimum: 1, maximum: 100, default: 2}
+              trial: {description: "Starts of a trial's fit, the first its pooled estimate; not from the paper.", type: integer, minimum: 1, maximum: 100, default: 1}
+            default: {population: 4, free: 2, trial: 1}
+          max_relative_se:
+            description: >
+              Cramer-Rao relative SE (from the Whittle information at the estimate)
+              above which a quantity is "not identifiable": the tables then give no
+              estimate or interval; not from the paper (issue 22's 30 %).
+            type: number
+            exclusiveMinimum: 0
+            default: 0.3
+          icc_kind:
+            description: >
+              The test-retest ICC (quietstance.stats_icc.icc); not from the paper. The
+              default ICC(1,1) (McGraw & Wong's ICC(1): one-way random effects,
+              absolute agreement, one trial; Shrout & Fleiss 1979): a subject's three
+              trials of a condition are repeated measurements in random order (Santos &
+              Duarte 2016), not raters, so no trial effect is modelled. Shrout &
+              Fleiss's or McGraw & Wong's names of the six forms are accepted.
+            enum: ["ICC(1,1)", "ICC(2,1)", "ICC(3,1)", "ICC(1,k)", "ICC(2,k)", "ICC(3,k)", "ICC(1)", "ICC(A,1)", "ICC(C,1)", "ICC(k)", "ICC(A,k)", "ICC(C,k)"]
+            default: "ICC(1,1)"
+          alpha: {description: "1 - the level of the ICCs' F intervals (0.05: 95 %); not from the paper.", type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.05}
+          seed: {description: "Root seed of the fits' random starts (each fit's from its subject, condition, signal, reading and trial, not from the chunking); not from the paper.", type: integer, minimum: 0, default: 20160103}
+          chunks: {description: "Scatter jobs of the subject x condition units (a workflow knob, not from the paper); results do not depend on it.", type: integer, minimum: 1, maximum: 1000, default: 4}
+        default: {vision: [Open, Closed], surface: [Firm, Foam], subjects: [], signals: [torque, lean], readings: [population, free], trial_readings: [population], lowpass: {cutoff_hz: 10.0, order: 4, zero_phase: true}, starts: {population: 4, free: 2, trial: 1}, max_relative_se: 0.3, icc_kind: "ICC(1,1)", alpha: 0.05, seed: 20160103, chunks: 4}
       plot:
         description: Figure style only (not from the paper).
         type: object

@@ -376,3 +376,19 @@ def _inputs_are_not_outputs(cfg: Mapping[str, Any], workdir: Path) -> Iterator[s
         else:
             if not folder.is_dir():
                 yield f"config key '{key}' is {raw!r}, which is not a folder ({folder})"
+
+
+# --- (ours) the HBEDB by spectral maximum likelihood (identification.realdata_ml)
+@_check
+def _identification_realdata_ml(cfg: Mapping[str, Any], workdir: Path) -> Iterator[str]:
+    """Check that the readings fitted per trial are among the pooled fits' readings."""
+    ml = cfg.get("identification", {}).get("realdata_ml")
+    if not ml:
+        return
+    where = "identification.realdata_ml"
+    extra = [r for r in ml["trial_readings"] if r not in ml["readings"]]
+    if extra:
+        yield (
+            f"config key '{where}.trial_readings' has {extra}, not in '{where}.readings' "
+            f"{ml['readings']}: a trial's fit starts from its pooled fit of the same reading"
+        )

@@ -1,0 +1,482 @@
+"""The whole loop by spectral maximum likelihood (Whittle) on the HBEDB's force plate.
+
+Studies layer: imports the tools (:mod:`quietstance.identification.whittle`,
+:mod:`quietstance.recordings.hbedb`, :mod:`quietstance.models.body`), the Masani study's
+force-plate COM estimate and pandas.
+
+Per subject and condition (vision x surface), one fit pools the condition's trials and,
+for the test-retest agreement, one fit per trial. Two readings of one force plate:
+
+- ``torque``: the ankle torque T = M g COP (N m; M the metadata's body mass, the plate's
+  Fz / g to 3 %), fitted as the torque channel of :func:`~quietstance.identification.
+  whittle.fit_whittle` (spectrum |m g h + I w^2|^2 S_theta, white sensor noise in N m);
+- ``lean``: the lean from the configured force-plate COM estimate over h (rad), white
+  sensor noise in rad. The low-pass estimate is T / (m g h + I w^2) itself, so both
+  readings carry the same information about the loop: they differ in where the model
+  puts the white sensor noise (on the COP, where a force plate has it, or on the lean).
+
+The body is the metadata's anthropometry (Weight kg, Height cm). The database's
+authors low-passed the sampled signals (``lowpass``, run at the trials' rate: the
+spectrum's ``filter_rate`` = fs). Readings of the parameters: ``population`` holds tau
+and 1/wn at given (population) values, the gains and the amplitudes of Masani's three
+coloured noises and the sensor noise free; ``free`` estimates everything, to show what
+the plate cannot tell. A noise the fit drives to zero makes the information singular
+(its derivative vanishes): it is held at zero and the fit rerun, and the rows say so.
+
+Stiffnesses (K, Kp, K + Kp) and dampings (B, Kd, B + Kd) are also given over the body's
+m g h (dimensionless; seconds for a damping). A quantity whose Cramer-Rao relative SE
+exceeds the threshold is "not identifiable": its estimate and interval are left out.
+"""
+
+from __future__ import annotations
+
+import logging
+import re
+import zlib
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from ..._checks import choice, choices, frame, integer, names, real
+from ...identification.whittle import WhittleFit, fit_whittle
+from ...identification.whittle_spectrum import PARAMETERS
+from ...models.body import STANDARD_GRAVITY, Anthropometry, anthropometry
+from ...recordings.checks import Plausibility
+from ...recordings.hbedb import HBEDBFolder, hbedb_subjects, read_hbedb_trial
+from ..masani2014.experiment.analysis import estimate_com
+
+__all__ = ["DEFAULT_STARTS", "NORMALISED", "READINGS", "SIGNALS", "fit_hbedb_ml", "hbedb_ml_units"]
+
+log = logging.getLogger(__name__)
+
+G = STANDARD_GRAVITY
+
+SIGNALS = ("torque", "lean")
+"""The force plate's two readings: the torque m g COP, the lean from the COM estimate."""
+
+READINGS = ("population", "free")
+"""Which parameters are estimated: tau and 1/wn held at population values, or none held."""
+
+DEFAULT_STARTS = {"population": 4, "free": 2, "trial": 1}
+"""Starts of the pooled fits per reading, and of each trial's fit (from the pooled one)."""
+
+NORMALISED = {"k": "1", "kp": "1", "k+kp": "1", "b": "s", "kd": "s", "b+kd": "s"}
+"""The quantities also given over m g h, and the unit that leaves (stiffness 1, damping s)."""
+
+UNITS = dict(
+    k="N m/rad",
+    b="N m s/rad",
+    kp="N m/rad",
+    ki="N m/(rad s)",
+    kd="N m s/rad",
+    tau="s",
+    inv_omega_n="s",
+    sd_n1="rad",
+    sd_n2="N m",
+    sd_n3="N m",
+    **{"k+kp": "N m/rad", "b+kd": "N m s/rad"},
+)
+"""Each quantity's unit (the sensor noise's is the signal's: rad or N m)."""
+
+_FLAT = re.compile(r"does not depend on the free parameters \[(.*)\]")
+
+
+def hbedb_ml_units(db: HBEDBFolder, subjects: Sequence[str] = ()) -> pd.DataFrame:
+    """Return the fitted units: one row per subject and condition, in a fixed order.
+
+    Parameters
+    ----------
+    db : HBEDBFolder
+        The folder and its selected trials
+        (:func:`quietstance.recordings.hbedb.open_hbedb`).
+    subjects : sequence of str, default ()
+        The subjects kept (their ``Subject`` ids as text); every one if empty.
+
+    Returns
+    -------
+    DataFrame
+        ``subject`` (text), ``group``, ``vision``, ``surface``, ``trials`` (the trial ids,
+        a tuple) and ``paths`` (their files, a tuple), sorted by subject number, then
+        vision (Open first) and surface (Firm first).
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``db`` is not an :class:`~quietstance.recordings.hbedb.HBEDBFolder`, or a
+        subject of ``subjects`` has no selected trial (a typo?).
+
+    Examples
+    --------
+    >>> import quietstance, pathlib
+    >>> from quietstance.recordings.hbedb import open_hbedb
+    >>> sample = pathlib.Path(quietstance.__file__).parents[2] / "data/hbedb_sample"
+    >>> units = hbedb_ml_units(open_hbedb(sample, vision=["Open", "Closed"]))
+    >>> len(units), units.iloc[1][["subject", "vision", "surface"]].tolist()
+    (10, ['1', 'Closed', 'Firm'])
+    """
+    if not isinstance(db, HBEDBFolder):
+        raise TypeError(f"db must be an HBEDBFolder (open_hbedb); got {type(db).__name__}")
+    t = db.trials.assign(subject=db.trials["Subject"].astype(str))
+    keep = names("subjects", list(subjects))
+    missing = sorted(set(keep) - set(t["subject"]))
+    if missing:
+        raise ValueError(
+            f"subjects {missing} have no selected trial; the selection's subjects are "
+            f"{sorted(set(t['subject']), key=lambda x: (len(x), x))}"
+        )
+    if keep:
+        t = t[t["subject"].isin(keep)]
+    order = {"Open": 0, "Closed": 1, "Firm": 0, "Foam": 1}
+    rows = []
+    for (sid, vision, surface), g in t.groupby(["subject", "Vision", "Surface"], sort=False):
+        g = g.sort_values("Trial")
+        rows.append(
+            {
+                "subject": sid,
+                "group": str(g["group"].iloc[0]),
+                "vision": vision,
+                "surface": surface,
+                "trials": tuple(g["Trial"]),
+                "paths": tuple(map(str, g["path"])),
+            }
+        )
+    units = pd.DataFrame(rows)
+    key = (
+        units["subject"].map(lambda s: (0, int(s), s) if s.isdigit() else (1, 0, s)),
+        units["vision"].map(order),
+        units["surface"].map(order),
+    )
+    units = units.assign(_s=key[0], _v=key[1], _f=key[2]).sort_values(["_s", "_v", "_f"])
+    return units.drop(columns=["_s", "_v", "_f"]).reset_index(drop=True)
+
+
+def _signals(
+    path: str,
+    body: Anthropometry,
+    mass: float,
+    com_estimator: str,
+    discard_s: float,
+    min_duration: float,
+    plausibility,
+) -> tuple[dict, float]:
+    """One trial's torque (N m) and lean (rad), the ends cut, and its rate."""
+    trial = read_hbedb_trial(path, mass=mass, min_duration=min_duration, plausibility=plausibility)
+    fs = float(trial.attrs["fs"])
+    cut = int(round(discard_s * fs))
+    keep = slice(cut, len(trial) - cut)
+    lean = estimate_com(trial, body, fs, com_estimator) / body.h
+    torque = trial["cop_ap"].to_numpy(float) * mass * G
+    return {"torque": torque[keep], "lean": lean[keep]}, fs
+
+
+def _robust_fit(data, fs, body, signal, fixed, common, start, n_starts, seed):
+    """fit_whittle, holding at zero any noise it drives to zero; (fit, fixed, error)."""
+    fixed = dict(fixed)
+    extra = {"channel": "torque"} if signal == "torque" else {}
+    while True:
+        try:
+            fit = fit_whittle(
+                data,
+                fs,
+                body,
+                fixed=fixed,
+                n_starts=n_starts,
+                seed=seed,
+                start={k: v for k, v in (start or {}).items() if k not in fixed},
+                **common,
+                **extra,
+            )
+            return fit, fixed, ""
+        except ValueError as exc:
+            flat = _FLAT.search(str(exc))
+            names = re.findall(r"'(\w+)'", flat.group(1)) if flat else []
+            if not names or any(not n.startswith("sd_") or n in fixed for n in names):
+                return None, fixed, str(exc)
+            for n in names:
+                fixed[n] = 0.0
+            log.info("%s: %s driven to zero: held at zero and refitted", signal, names)
+
+
+def _rows(
+    fit: WhittleFit | None,
+    fixed: Mapping[str, float],
+    held_zero: Sequence[str],
+    error: str,
+    mgh: float,
+    signal: str,
+    base: Mapping[str, Any],
+) -> list[dict]:
+    """Return the tidy rows of one fit: every parameter and combination."""
+    rows = []
+    quantities = [*PARAMETERS, "k+kp", "b+kd"]
+    for q in quantities:
+        unit = UNITS.get(q, "N m" if signal == "torque" else "rad")
+        row = {
+            **base,
+            "quantity": q,
+            "unit": unit,
+            "estimate": np.nan,
+            "se": np.nan,
+            "ci_low": np.nan,
+            "ci_high": np.nan,
+            "relative_se": np.nan,
+            "identifiable": False,
+            "converged": bool(fit.converged) if fit else False,
+            "at_bound": False,
+            "log_likelihood": fit.log_likelihood if fit else np.nan,
+            "held_at_zero": ";".join(held_zero),
+            "error": error,
+        }
+        if q in fixed:
+            row["status"] = "held at zero (fit)" if q in held_zero else "held"
+            row["estimate"] = float(fixed[q])
+        elif fit is None:  # a singular information: the fit cannot tell them apart
+            row["status"] = "singular information" if "singular" in error else "fit failed"
+        else:
+            if q not in fit.bound.se:
+                continue  # a combination of held parameters only
+            ok = bool(fit.bound.identifiable[q])
+            at_bound = q in fit.at_bound
+            row.update(
+                se=fit.bound.se[q],
+                relative_se=fit.bound.relative_se[q],
+                identifiable=ok,
+                at_bound=at_bound,
+            )
+            if at_bound and ok:  # at a constraint: its SE is no interval
+                row.update(status="at bound", estimate=fit.estimates[q], se=np.nan)
+            elif ok:
+                low, high = fit.ci95[q]
+                row.update(status="identified", estimate=fit.estimates[q], ci_low=low, ci_high=high)
+            else:
+                row["status"] = "not identifiable"
+        rows.append(row)
+    for row in rows:
+        norm = NORMALISED.get(row["quantity"])
+        row["normalised_unit"] = norm or ""
+        for col in ("estimate", "se", "ci_low", "ci_high"):
+            row[f"normalised_{col}"] = row[col] / mgh if norm else np.nan
+    return rows
+
+
+def fit_hbedb_ml(
+    db: HBEDBFolder,
+    units: pd.DataFrame,
+    *,
+    signals: Sequence[str],
+    readings: Sequence[str],
+    trial_readings: Sequence[str],
+    tau: float,
+    inv_omega_n: float,
+    noise_taus: Sequence[float],
+    lowpass: Mapping[str, Any] | None,
+    com_estimator: str,
+    discard_s: float,
+    min_duration: float,
+    starts: Mapping[str, int] | None = None,
+    max_relative_se: float = 0.3,
+    seed: int = 0,
+    plausibility: Plausibility | None = None,
+) -> pd.DataFrame:
+    """Fit the loop by Whittle ML to each unit's pooled trials and to each of its trials.
+
+    Parameters
+    ----------
+    db : HBEDBFolder
+        The folder (its metadata gives each subject's body).
+    units : DataFrame
+        Rows of :func:`hbedb_ml_units` to fit.
+    signals : sequence of {"torque", "lean"}
+        The readings of the force plate fitted (the module doc).
+    readings : sequence of {"population", "free"}
+        The parameter sets fitted to the pooled trials.
+    trial_readings : sequence of {"population", "free"}
+        Those also fitted to each trial (for test-retest); a subset of ``readings``.
+    tau, inv_omega_n : float
+        The population's delay and NMS time constant (s), held by ``population``.
+    noise_taus : sequence of 3 float
+        Masani's n1, n2, n3 time constants (s).
+    lowpass : mapping or None
+        The database authors' filter (:func:`~quietstance.identification.whittle_spectrum.
+        sway_spectrum`), run on the sampled data.
+    com_estimator : {"lowpass", "integration"}
+        The force-plate COM estimate of the lean.
+    discard_s : float
+        Seconds cut at each end of a trial (s).
+    min_duration : float
+        The shortest acceptable trial (s).
+    starts : mapping of str to int, optional
+        Starts of each fit (:func:`~quietstance.identification.whittle.fit_whittle`'s
+        ``n_starts``): per reading of the pooled fits (``population``, ``free``) and
+        ``trial`` for each trial's, whose first start is its unit's pooled estimate;
+        :data:`DEFAULT_STARTS` fills what is not given.
+    max_relative_se : float, default 0.3
+        Relative SE above which a quantity is not identifiable.
+    seed : int, default 0
+        Root seed of the random starts (each fit's from its unit, signal and reading).
+    plausibility : Plausibility, optional
+        The recordings' bounds.
+
+    Returns
+    -------
+    DataFrame
+        One row per (unit, signal, reading, fit, quantity): ``subject``, ``group``,
+        ``vision``, ``surface``, ``signal``, ``reading``, ``fit`` ("pooled" or "trial"),
+        ``trial`` (its id, or "pooled"), ``n_trials``, ``duration_s`` (each trial's, after
+        the cut), ``mgh`` (N m/rad), ``quantity``, ``unit``, ``estimate``, ``se``,
+        ``ci_low``, ``ci_high`` (95 %), ``relative_se``, ``identifiable``, ``status``
+        ("identified", "not identifiable", "at bound", "held", "held at zero (fit)",
+        "singular information": the free parameters cannot be told apart, none has an
+        estimate; "fit failed"), ``converged``, ``at_bound``, ``log_likelihood``,
+        ``held_at_zero``, ``error``, and ``normalised_estimate``, ``normalised_se``,
+        ``normalised_ci_low``, ``normalised_ci_high`` (over m g h; NaN for quantities
+        not in :data:`NORMALISED`) with ``normalised_unit``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        Naming the argument: an unknown signal or reading, ``trial_readings`` not in
+        ``readings``, a bad number; a trial the reader refuses (RecordingError).
+
+    Examples
+    --------
+    >>> import quietstance, pathlib
+    >>> from quietstance.recordings.hbedb import open_hbedb
+    >>> db = open_hbedb(pathlib.Path(quietstance.__file__).parents[2] / "data/hbedb_sample")
+    >>> t = fit_hbedb_ml(db, hbedb_ml_units(db).iloc[:1], signals=["lean"],
+    ...                  readings=["population"], trial_readings=[], tau=0.08,
+    ...                  inv_omega_n=0.1, noise_taus=[100.0, 100.0, 0.25],
+    ...                  lowpass={"cutoff_hz": 10.0}, com_estimator="lowpass",
+    ...                  discard_s=0.5, min_duration=10.0, starts={"population": 1})
+    >>> t[t["quantity"] == "tau"]["status"].item(), set(t["fit"])
+    ('held', {'pooled'})
+    """
+    if not isinstance(db, HBEDBFolder):
+        raise TypeError(f"db must be an HBEDBFolder (open_hbedb); got {type(db).__name__}")
+    units = frame("units", units, ["subject", "group", "vision", "surface", "trials", "paths"])
+    signals = choices("signals", signals, SIGNALS)
+    readings = choices("readings", readings, READINGS)
+    trial_readings = tuple(trial_readings)
+    if trial_readings:
+        trial_readings = choices("trial_readings", trial_readings, readings)
+    com_estimator = choice("com_estimator", com_estimator, ("lowpass", "integration"))
+    held = {
+        "tau": real("tau", tau, minimum=0, strict=True),
+        "inv_omega_n": real("inv_omega_n", inv_omega_n, minimum=0, strict=True),
+    }
+    discard_s = real("discard_s", discard_s, minimum=0)
+    unknown = sorted(set(starts or {}) - set(DEFAULT_STARTS))
+    if unknown:
+        raise ValueError(f"starts has unknown key(s) {unknown}; expected {list(DEFAULT_STARTS)}")
+    n_starts = {
+        k: integer(f"starts['{k}']", v, minimum=1)
+        for k, v in {**DEFAULT_STARTS, **(starts or {})}.items()
+    }
+    seed = integer("seed", seed, minimum=0)
+    subjects = hbedb_subjects(db.trials, db.folder / "BDSinfo.txt").set_index("id")
+    rows: list[dict] = []
+    for unit in units.itertuples(index=False):
+        subject = subjects.loc[str(unit.subject)]
+        mass = float(subject["mass"])
+        body = anthropometry(mass, float(subject["height"]))
+        mgh = body.m * G * body.h
+        bdict = {"m": body.m, "h": body.h, "inertia": body.inertia}
+        data, rates = {s: [] for s in SIGNALS}, set()
+        for path in unit.paths:
+            sig, fs = _signals(
+                path, body, mass, com_estimator, discard_s, min_duration, plausibility
+            )
+            rates.add(fs)
+            for s in SIGNALS:
+                data[s].append(sig[s])
+        if len(rates) != 1:
+            raise ValueError(f"subject {unit.subject}: trials at different rates {sorted(rates)}")
+        fs = rates.pop()
+        common = {
+            "noise_taus": list(noise_taus),
+            "lowpass": lowpass,
+            "filter_rate": fs,
+            "max_relative_se": max_relative_se,
+        }
+        label = f"{unit.subject}/{unit.vision}/{unit.surface}"
+        for signal in signals:
+            for reading in readings:
+                fixed = dict(held) if reading == "population" else {}
+                base = {
+                    "subject": str(unit.subject),
+                    "group": unit.group,
+                    "vision": unit.vision,
+                    "surface": unit.surface,
+                    "signal": signal,
+                    "reading": reading,
+                    "mgh": mgh,
+                }
+                s = _seed(seed, label, signal, reading, "pooled")
+                fit, fx, err = _robust_fit(
+                    data[signal], fs, bdict, signal, fixed, common, None, n_starts[reading], s
+                )
+                zero = [n for n in fx if n not in fixed]
+                durations = sorted({len(x) / fs for x in data[signal]})
+                rows += _rows(
+                    fit,
+                    fx,
+                    zero,
+                    err,
+                    mgh,
+                    signal,
+                    {
+                        **base,
+                        "fit": "pooled",
+                        "trial": "pooled",
+                        "n_trials": len(unit.paths),
+                        "duration_s": durations[0],
+                    },
+                )
+                log.info(
+                    "%s %s %s pooled: %s",
+                    label,
+                    signal,
+                    reading,
+                    "converged" if fit and fit.converged else err or "not converged",
+                )
+                if reading not in trial_readings:
+                    continue
+                start = {k: v for k, v in fit.estimates.items() if k in PARAMETERS} if fit else None
+                for trial, x in zip(unit.trials, data[signal], strict=True):
+                    s = _seed(seed, label, signal, reading, trial)
+                    tf, tfx, terr = _robust_fit(
+                        [x],
+                        fs,
+                        bdict,
+                        signal,
+                        fx,
+                        common,
+                        start,
+                        n_starts["trial"] if fit else n_starts[reading],
+                        s,
+                    )
+                    tzero = [n for n in tfx if n not in fixed]
+                    rows += _rows(
+                        tf,
+                        tfx,
+                        tzero,
+                        terr,
+                        mgh,
+                        signal,
+                        {
+                            **base,
+                            "fit": "trial",
+                            "trial": trial,
+                            "n_trials": 1,
+                            "duration_s": len(x) / fs,
+                        },
+                    )
+    return pd.DataFrame(rows)
+
+
+def _seed(root: int, *parts: str) -> int:
+    """Return a fit's seed from the root and its identity (not the order fits run in)."""
+    key = [zlib.crc32("/".join(parts).encode())]
+    return int(np.random.SeedSequence([root, *key]).generate_state(1)[0])
