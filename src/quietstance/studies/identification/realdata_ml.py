@@ -39,7 +39,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from ..._checks import choice, choices, frame, integer, names, real
+from ..._checks import array, choice, choices, frame, integer, names, real
 from ...identification.whittle import WhittleFit, fit_whittle
 from ...identification.whittle_spectrum import PARAMETERS
 from ...models.body import STANDARD_GRAVITY, Anthropometry, anthropometry
@@ -81,6 +81,7 @@ UNITS = dict(
 """Each quantity's unit (the sensor noise's is the signal's: rad or N m)."""
 
 _FLAT = re.compile(r"does not depend on the free parameters \[(.*)\]")
+_SINGULAR = re.compile(r"does not depend on the free parameters|cannot be told apart")
 
 
 def hbedb_ml_units(db: HBEDBFolder, subjects: Sequence[str] = ()) -> pd.DataFrame:
@@ -189,7 +190,9 @@ def _robust_fit(data, fs, body, signal, fixed, common, start, n_starts, seed):
                 **extra,
             )
             return fit, fixed, ""
-        except ValueError as exc:
+        except ValueError as exc:  # only a singular information is the data's verdict
+            if not _SINGULAR.search(str(exc)):
+                raise
             flat = _FLAT.search(str(exc))
             names = re.findall(r"'(\w+)'", flat.group(1)) if flat else []
             if not names or any(not n.startswith("sd_") or n in fixed for n in names):
@@ -367,6 +370,10 @@ def fit_hbedb_ml(
         "inv_omega_n": real("inv_omega_n", inv_omega_n, minimum=0, strict=True),
     }
     discard_s = real("discard_s", discard_s, minimum=0)
+    real("max_relative_se", max_relative_se, minimum=0, strict=True)
+    taus = array("noise_taus", noise_taus, ndim=1, minimum=0)
+    if taus.size != 3:
+        raise ValueError(f"noise_taus must hold 3 time constants (n1, n2, n3); got {taus.size}")
     unknown = sorted(set(starts or {}) - set(DEFAULT_STARTS))
     if unknown:
         raise ValueError(f"starts has unknown key(s) {unknown}; expected {list(DEFAULT_STARTS)}")
@@ -395,7 +402,7 @@ def fit_hbedb_ml(
             raise ValueError(f"subject {unit.subject}: trials at different rates {sorted(rates)}")
         fs = rates.pop()
         common = {
-            "noise_taus": list(noise_taus),
+            "noise_taus": taus.tolist(),
             "lowpass": lowpass,
             "filter_rate": fs,
             "max_relative_se": max_relative_se,

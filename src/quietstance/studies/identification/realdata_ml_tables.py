@@ -26,7 +26,7 @@ import pandas as pd
 from scipy import stats as sps
 from statsmodels.stats.multitest import multipletests
 
-from ..._checks import frame, real
+from ..._checks import frame, names, real
 from ...stats_icc import icc
 from .realdata_ml import NORMALISED
 
@@ -382,6 +382,8 @@ def identifiability_note(
         summary,
         ["signal", "reading", "fit", "quantity", "n_fits", "n_identified", "median_relative_se"],
     )
+    max_relative_se = real("max_relative_se", max_relative_se, minimum=0, strict=True)
+    quantities = names("quantities", quantities, optional=True)
     s = s[s["fit"] == "pooled"]
     lines = [
         "# What a force plate alone identifies (HBEDB, ML)",
