@@ -102,6 +102,14 @@ class ICCResult:
         BMS, WMS, JMS, EMS.
     alpha : float
         1 - the interval's level.
+
+    Examples
+    --------
+    >>> t = pd.DataFrame({"subject": [1, 1, 2, 2, 3, 3], "trial": [1, 2] * 3,
+    ...                   "k": [1.0, 1.2, 2.0, 2.1, 3.0, 2.8]})
+    >>> r = icc(t, "subject", "trial", "k")
+    >>> r.kind, r.mcgraw_wong, (r.n_targets, r.n_raters), r.ci_low < r.icc < r.ci_high
+    ('ICC(1,1)', 'ICC(1)', (3, 2), True)
     """
 
     kind: str

@@ -1199,7 +1199,7 @@ properties:
           subjects:
             description: >
               The subjects fitted, by their metadata ids (BDSinfo.txt's Subject, as text:
-              "1", "2", ...); every subject of the selection if empty. Not from the
+              "1", "2", ...); every subject of the selection if empty; not from the
               paper: a workflow knob for a full download (163 subjects, 652 subject x
               condition units of about a minute each); an id with no selected trial is
               refused before any job.
