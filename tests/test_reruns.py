@@ -54,6 +54,7 @@ TRIGGERS = {
     ("realdata_hbedb_measure", "contents"),
     ("realdata_hbedb_gather", "contents"),
     ("identification_realdata_identify", "contents"),
+    ("identification_realdata_ml_fit", "contents"),
 }
 
 # Keys whose every edit is refused before any job (so no rerun can follow), with why.
