@@ -105,18 +105,18 @@ def plot_realdata_ml(
                     lw=0.8,
                     mfc=color if filled else "white",
                 )
-        for ref in references:
-            if ref["kind"] == kind:
-                ax.axhline(float(ref["value"]), ls=":", lw=1, color="0.3")
-                ax.annotate(
-                    str(ref["source"]),
-                    (0.99, float(ref["value"])),
-                    xycoords=("axes fraction", "data"),
-                    ha="right",
-                    va="bottom",
-                    fontsize=5.5,
-                    color="0.3",
-                )
+        refs = sorted((r for r in references if r["kind"] == kind), key=lambda r: r["value"])
+        for i, ref in enumerate(refs):  # labels of close values alternate above and below
+            ax.axhline(float(ref["value"]), ls=":", lw=1, color="0.3")
+            ax.annotate(
+                str(ref["source"]),
+                (0.99, float(ref["value"])),
+                xycoords=("axes fraction", "data"),
+                ha="right",
+                va="bottom" if i % 2 else "top",
+                fontsize=5.5,
+                color="0.3",
+            )
         ax.set_ylabel(label, fontsize=8)
         ax.set_title(f"{quantity}: {n_no} fit(s) not identifiable (x)", fontsize=8, loc="left")
         ax.grid(alpha=0.25, lw=0.5)

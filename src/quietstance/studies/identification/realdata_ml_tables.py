@@ -28,7 +28,7 @@ from statsmodels.stats.multitest import multipletests
 
 from ..._checks import frame, names, real
 from ...stats_icc import icc
-from .realdata_ml import NORMALISED
+from .realdata_ml import NORMALISED, READINGS, SIGNALS
 
 __all__ = [
     "identifiability_note",
@@ -390,25 +390,38 @@ def identifiability_note(
         "",
         "Per subject and condition, the condition's trials pooled. A quantity is identified "
         f"where its Cramer-Rao relative SE (the Whittle information at the estimate) is at "
-        f"most {max_relative_se:g}; elsewhere the tables give no estimate. The lean is the "
-        "force-plate COM estimate over h: the same plate, so no second sensor.",
+        f"most {max_relative_se:g}; elsewhere the tables give no estimate. Both readings come "
+        "from one plate: the torque is m g COP, and the lean is the force-plate COM estimate "
+        "over h, the COP filtered through the body's own model (for the low-pass estimate, "
+        "T / (m g h + I w^2)), so they carry one spectrum and differ only in where the "
+        "model puts the white sensor noise. No second sensor separates what that spectrum "
+        "cannot.",
     ]
-    for (signal, reading), g in s.groupby(["signal", "reading"], sort=False):
+    order = {n: i for i, n in enumerate((*SIGNALS, *READINGS))}
+    groups = sorted(
+        s.groupby(["signal", "reading"], sort=False),
+        key=lambda kv: (order.get(kv[0][0], 99), order.get(kv[0][1], 99)),
+    )
+    for (signal, reading), g in groups:
         g = g.set_index("quantity")
-        order = [q for q in (quantities or g.index) if q in g.index]
-        yes = [q for q in order if g.loc[q, "n_identified"] == g.loc[q, "n_fits"]]
-        no = [q for q in order if g.loc[q, "n_identified"] == 0]
+        order_q = [q for q in (quantities or g.index) if q in g.index]
+        share = {q: g.loc[q, "n_identified"] / g.loc[q, "n_fits"] for q in order_q}
+        every = [q for q in order_q if share[q] == 1]
+        most = [q for q in order_q if 0.5 <= share[q] < 1]
+        few = [q for q in order_q if 0 < share[q] < 0.5]
+        none = [q for q in order_q if share[q] == 0]
         lines += [
             "",
             f"## {signal}, {reading} reading",
             "",
-            f"Identified in every fit: {', '.join(yes) or 'none'}. "
-            f"In none: {', '.join(no) or 'none'}.",
+            f"Identified in every fit: {', '.join(every) or 'none'}; in at least half: "
+            f"{', '.join(most) or 'none'}; in fewer: {', '.join(few) or 'none'}; in none: "
+            f"{', '.join(none) or 'none'}.",
             "",
             "| quantity | identified | median relative SE |",
             "|---|---|---|",
         ]
-        for q in order:
+        for q in order_q:
             r = g.loc[q]
             lines.append(
                 f"| {q} | {int(r['n_identified'])} of {int(r['n_fits'])} | "
