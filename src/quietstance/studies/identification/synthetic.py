@@ -47,7 +47,14 @@ from ..masani2014.experiment.cohort import record_subject
 from .fits import identify_grid
 from .truth import true_values
 
-__all__ = ["DESIGNS", "RECORDINGS", "changed_subjects", "identify_subject", "simulate_subject"]
+__all__ = [
+    "DESIGNS",
+    "RECORDINGS",
+    "changed_subjects",
+    "identify_subject",
+    "recorded_leans",
+    "simulate_subject",
+]
 
 DESIGNS = ("white", "cohort")
 """The process-noise designs (module doc)."""
@@ -227,6 +234,7 @@ def identify_subject(
     model2: Mapping[str, Any],
     seed: int,
     recording: Mapping[str, Any] = LAB,
+    recorded: Mapping[str, Sequence[pd.DataFrame]] | None = None,
 ) -> pd.DataFrame:
     """Identify one subject over every design, trial length and sensor-noise cell.
 
@@ -248,6 +256,11 @@ def identify_subject(
         Candidate 1/wn values (s).
     model1, model2 : mapping
         As :func:`.fits.identify_trials`.
+    recorded : mapping of str to list of DataFrame, optional
+        Per design, the subject's noise-free trials at the longest duration, as
+        :func:`simulate_subject` returns them with these arguments (so that another
+        analysis of the same recordings, e.g. :func:`.ml.fit_ml`, need not simulate
+        them again); simulated here if None.
 
     Returns
     -------
@@ -294,22 +307,23 @@ def identify_subject(
     cells = [(lz, cz) for lz in laser_sds for cz in cop_sds]
     out = []
     for design in designs:
-        base = simulate_subject(
-            subject,
-            design,
-            n_trials=n_trials,
-            duration=max(durations),
-            transient=transient,
-            fs=fs,
-            loop=loop,
-            noise_taus=noise_taus,
-            white_sd_n3=white_sd_n3,
-            seed=seed,
-            recording=recording,
-        )
-        rng = make_rng(seed, "identification_sensors", str(subject["id"]), design)
-        z_laser = [rng.standard_normal(len(t)) for t in base]
-        z_cop = [rng.standard_normal(len(t)) for t in base]
+        if recorded is None:
+            base = simulate_subject(
+                subject,
+                design,
+                n_trials=n_trials,
+                duration=max(durations),
+                transient=transient,
+                fs=fs,
+                loop=loop,
+                noise_taus=noise_taus,
+                white_sd_n3=white_sd_n3,
+                seed=seed,
+                recording=recording,
+            )
+        else:
+            base = _given(recorded, design, n_trials, int(round(max(durations) * fs)))
+        z_laser, z_cop = _sensor_draws(seed, subject["id"], design, [len(t) for t in base])
         for duration in durations:
             n = int(round(duration * fs))
             lean, torque = _parts(base, z_laser, z_cop, n, subject["laser_height"], body.m * G)
@@ -341,6 +355,92 @@ def identify_subject(
     if "se" not in table:
         table["se"] = np.nan
     return table
+
+
+def recorded_leans(
+    subject: Mapping[str, Any],
+    trials: Sequence[pd.DataFrame],
+    *,
+    design: str,
+    laser_sd: float,
+    seed: int,
+) -> list[np.ndarray]:
+    """Return a subject's recorded lean at one laser noise, as :func:`identify_subject` sees it.
+
+    theta = (laser_d + laser_sd z) / laser_height, with z the very standard normal
+    draws :func:`identify_subject` scales at every cell of its grid (keyed by the seed,
+    the subject's id and the design): another estimator given these leans analyses the
+    same data as the regressions at that laser noise.
+
+    Parameters
+    ----------
+    subject : mapping
+        A cohort row (``id``, ``laser_height``).
+    trials : sequence of DataFrame
+        The noise-free trials of :func:`simulate_subject` (``laser_d``, m).
+    design : {"white", "cohort"}
+        Their process-noise design (it keys the draws).
+    laser_sd : float
+        The laser's white noise SD (m).
+    seed : int
+        The root seed given to :func:`identify_subject`.
+
+    Returns
+    -------
+    list of ndarray
+        Per trial, the lean (rad).
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``design``, ``laser_sd`` or ``seed`` is not of its documented type or range, or
+        ``trials`` holds no trial with a ``laser_d`` column (the error names the argument).
+
+    Examples
+    --------
+    >>> trial = pd.DataFrame({"laser_d": [0.01, 0.02, 0.03], "cop_ap": 0.0})
+    >>> lean = recorded_leans({"id": "Y01", "laser_height": 1.0}, [trial], design="white",
+    ...                       laser_sd=0.0, seed=1)
+    >>> lean[0].tolist()
+    [0.01, 0.02, 0.03]
+    """
+    if design not in DESIGNS:
+        raise ValueError(f"design must be one of {DESIGNS}; got {design!r}")
+    laser_sd = real("laser_sd", laser_sd, minimum=0)
+    seed = integer("seed", seed, minimum=0)
+    if isinstance(trials, pd.DataFrame) or not len(trials):
+        raise TypeError("trials must be a non-empty list of DataFrames (one per trial)")
+    frames = [frame(f"trials[{i}]", t, ["laser_d"]) for i, t in enumerate(trials)]
+    height = real("subject['laser_height']", subject["laser_height"], minimum=0, strict=True)
+    z_laser, _ = _sensor_draws(seed, subject["id"], design, [len(t) for t in frames])
+    return [
+        (t["laser_d"].to_numpy(float) + laser_sd * z) / height
+        for t, z in zip(frames, z_laser, strict=True)
+    ]
+
+
+def _sensor_draws(
+    seed: int, subject_id: Any, design: str, lengths: Sequence[int]
+) -> tuple[list[np.ndarray], list[np.ndarray]]:
+    """Draw the unit laser and COP noise of a subject's trials under a design (the grid's)."""
+    rng = make_rng(seed, "identification_sensors", str(subject_id), design)
+    z_laser = [rng.standard_normal(n) for n in lengths]
+    return z_laser, [rng.standard_normal(n) for n in lengths]
+
+
+def _given(
+    recorded: Mapping[str, Sequence[pd.DataFrame]], design: str, n_trials: int, n: int
+) -> list[pd.DataFrame]:
+    """Return the given noise-free trials of a design, checked against the fits' needs."""
+    if design not in recorded:
+        raise ValueError(f"recorded has no trials of the design {design!r}")
+    base = list(recorded[design])
+    if len(base) != n_trials or any(len(t) < n for t in base):
+        raise ValueError(
+            f"recorded[{design!r}] must hold {n_trials} trials of at least {n} samples "
+            f"(the longest duration at fs); got {[len(t) for t in base]}"
+        )
+    return base
 
 
 def _parts(
