@@ -284,6 +284,15 @@ def _synthetic_subject() -> dict[str, Any]:
             "sd_n2": 4.5, "sd_n3": 0.2}  # fmt: skip
 
 
+def _ml_estimates() -> pd.DataFrame:
+    return pd.DataFrame({"id": ["A", "B"], "design": "white", "fit": "f", "n_trials": 1,
+                         "duration_s": 300.0, "hold": "truth", "body": "truth",
+                         "quantity": "k_plus_kp", "estimate": [690.0, 705.0], "true": 700.0,
+                         "error_pct": [-1.43, 0.71], "ci_low": [670.0, 685.0],
+                         "ci_high": [710.0, 725.0], "crlb_se": 10.0, "crlb_relative_se": 0.014,
+                         "status": "identified", "converged": True, "at_bound": False})  # fmt: skip
+
+
 def _gains_table() -> pd.DataFrame:
     return pd.DataFrame({"id": ["Y1", "E1"], "k": 600.0, "kp": 100.0, "ki": 50.0,
                          "kd": 200.0, "inv_omega_n": 0.1})  # fmt: skip
@@ -832,6 +841,60 @@ VALID: dict[str, Callable[[], dict[str, Any]]] = {
         noise_taus=[100.0, 100.0, 0.25],
         white_sd_n3=15.0,
         seed=1,
+    ),  # fmt: skip
+    "studies.identification.synthetic.recorded_leans": lambda: dict(
+        subject=_synthetic_subject(),
+        trials=[pd.DataFrame({"laser_d": [0.01, 0.02, 0.03]})],
+        design="white",
+        laser_sd=1e-5,
+        seed=1,
+    ),  # fmt: skip
+    "studies.identification.ml.ml_truth": lambda: dict(
+        subject=_synthetic_subject(),
+        design="cohort",
+        loop=_LOOP,
+        white_sd_n3=15.0,
+        sensor_sd=1e-5,
+    ),  # fmt: skip
+    "studies.identification.ml.fit_ml": lambda: dict(
+        subject=_synthetic_subject(),
+        design="white",
+        thetas=[np.cumsum(RNG(0).normal(0.0, 1e-4, 1000))],
+        fits=[{"name": "1x10", "n_trials": 1, "duration": 10.0, "hold": "truth", "body": "truth"}],
+        fs=100.0,
+        loop=_LOOP,
+        noise_taus=[100.0, 100.0, 0.25],
+        white_sd_n3=15.0,
+        laser_sd=1e-5,
+        population_inv_omega_n=0.1,
+        n_starts=1,
+        max_relative_se=0.3,
+        bin_width=0.02,
+        taper=0.2,
+        seed=1,
+    ),  # fmt: skip
+    "studies.identification.ml_tables.ml_summary": lambda: dict(
+        ml_estimates=_ml_estimates(),
+        estimates=_estimates().assign(cohort="default", error_pct=1.0),
+        default_sensors={"laser_d": 0.0, "cop_ap": 0.0},
+        max_relative_se=0.3,
+    ),  # fmt: skip
+    "studies.identification.ml_tables.ml_targets": lambda: dict(
+        summary=pd.DataFrame(
+            {
+                "design": "cohort",
+                "fit": "f",
+                "hold": "population",
+                "quantity": "k_plus_kp",
+                "ml_median_abs_error_pct": [3.0],
+                "spread_to_crlb": 1.1,
+                "coverage": 0.94,
+                "identifiable": True,
+            }
+        ),
+        max_k_plus_kp_error_pct=5.0,
+        max_spread_to_crlb=1.5,
+        coverage=[0.9, 0.98],
     ),  # fmt: skip
     "studies.identification.tables.delay_free_bias": lambda: dict(
         summary=pd.DataFrame(

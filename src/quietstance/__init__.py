@@ -306,6 +306,9 @@ Identification from sway (:mod:`quietstance.studies.identification`)
    studies.identification.fits.identify_trials            -- both models, both estimators
    studies.identification.fits.identify_grid              -- the same over a sensor-noise grid
    studies.identification.synthetic.identify_subject      -- over designs, lengths, sensor noise
+   studies.identification.synthetic.recorded_leans        -- the lean at one laser noise
+   studies.identification.ml.fit_ml                       -- the Whittle fits, beside the bound
+   studies.identification.ml.ml_truth                     -- the true spectrum's parameters
    studies.identification.truth.true_values               -- what each quantity should be
    studies.identification.truth.identifiability           -- Cramer-Rao SE of each gain
    studies.identification.tables.error_summary            -- median errors per cell
@@ -314,11 +317,15 @@ Identification from sway (:mod:`quietstance.studies.identification`)
    studies.identification.tables.group_comparison         -- young vs elderly, with the truth
    studies.identification.tables.group_estimates          -- the rows it tests, both cohorts
    studies.identification.tables.per_mgh                  -- the sums over each m g h
+   studies.identification.ml_tables.ml_summary            -- ML beside OLS, IV and the bound
+   studies.identification.ml_tables.ml_targets            -- the study's targets, pass or fail
    studies.identification.realdata.identify_hbedb         -- the HBEDB's subjects
    studies.identification.realdata.normalised_summary     -- over m g h
    studies.identification.plots.plot_heatmaps             -- error over the sensor grid
    studies.identification.plots.plot_scatter              -- identified vs true
    studies.identification.plots.plot_groups               -- the group difference found
+   studies.identification.ml_plots.plot_ml_errors         -- ML's errors beside OLS and IV
+   studies.identification.ml_plots.plot_coverage          -- its intervals' coverage, spread
    studies.identification.plots.plot_realdata             -- the HBEDB figure
 
 The workflow's configuration (:mod:`quietstance.studies.config`)

@@ -14,6 +14,9 @@ unbiased under measurement noise. Neither paper checks one against the other.
   each gain;
 - :mod:`.tables` -- the error summaries, the delay-free model's bias, the Cramer-Rao
   identifiability of each gain, and the group comparisons;
+- :mod:`.ml` -- the whole loop by spectral maximum likelihood (Whittle) from the same
+  recordings, each fit beside its Cramer-Rao bound at the truth; :mod:`.ml_tables` its
+  summaries beside the regressions and the targets, :mod:`.ml_plots` its figures;
 - :mod:`.realdata` -- the same identification on the HBEDB, where no truth exists;
 - :mod:`.plots` -- the figures.
 """
