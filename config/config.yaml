@@ -259,6 +259,22 @@ identification:
     torque_lags: [1, 2, 3, 5, 8, 13]  # torque lags used as instruments (samples)
     discard_s: 1.0  # start left out of each trial (s)
   identifiable_se: 0.1  # Cramer-Rao relative SE below which a gain counts as identifiable
+  ml:
+    # the whole loop by spectral maximum likelihood (Whittle) from the default laser
+    # noise's lean, each fit beside its Cramer-Rao bound at the subject's truth
+    fits:  # hold tau and 1/wn at: truth, population or free; body: truth or anthropometric
+      - {name: 5x300_truth, n_trials: 5, duration: 300.0, hold: truth, body: truth}
+      - {name: 5x300_population, n_trials: 5, duration: 300.0, hold: population, body: anthropometric}
+      - {name: 5x300_free, n_trials: 5, duration: 300.0, hold: free, body: truth}
+      - {name: hbedb_3x60, n_trials: 3, duration: 60.0, hold: population, body: anthropometric}
+    n_starts: 4  # starts of each fit (the default loop, then random within the bounds)
+    max_relative_se: 0.3  # bound's relative SE above which a quantity is not identifiable
+    bin_width: 0.02  # relative width of the periodogram's pooling bins
+    taper: 0.2  # Tukey taper's tapered fraction of each trial
+    targets:  # issue 22's, judged (never tuned for)
+      max_k_plus_kp_error_pct: 5.0  # ML's median |error| of K + Kp, cohort noise, population hold
+      max_spread_to_crlb: 1.5  # SD(error) / RMS(bound), where the bound is below max_relative_se
+      coverage: [0.90, 0.98]  # of the 95 % intervals, there too
   variant:  # a cohort with a true group difference: gains [mean, SD]
     elderly: {k: [750.0, 100.0], b: [55.0, 10.0]}
   min_group_size: 3  # fewest subjects per group for the group tests

@@ -54,7 +54,8 @@ def test_the_shipped_configs_pass_every_check(cfg):
     "identification that contradict each other: `run.dt` not dividing τ, an example off "
     "the grid, a Fig. 4 case not in `lee2021.dip.cases`, too few samples for CR(m), a "
     "noise-map axis with min above max, `identification.fs` not holding τ in whole "
-    "samples, a damping in mN m s/rad",
+    "samples, a damping in mN m s/rad, an ML fit of more trials or longer ones than the "
+    "identification simulates",
     "one message naming both keys, e.g. `config key 'masani2014.simulation.run.dt' is "
     "0.003 s, but the delay 'loop.tau' = 0.08 s must be a whole number of steps`",
 )
@@ -108,6 +109,18 @@ def test_the_shipped_configs_pass_every_check(cfg):
             ["identification.variant.elderly.b", "other units"],
         ),
         ("identification.durations", [1.0, 300.0], ["identification.durations", "too short"]),
+        (
+            "identification.ml.fits.1.n_trials",
+            6,
+            ["identification.ml.fits.1.n_trials", "identification.n_trials"],
+        ),
+        (
+            "identification.ml.fits.0.duration",
+            600.0,
+            ["identification.ml.fits.0.duration", "identification.durations"],
+        ),
+        ("identification.ml.fits.3.name", "5x300_free", ["identification.ml.fits", "5x300_free"]),
+        ("identification.ml.targets.coverage", [0.98, 0.9], ["identification.ml.targets.coverage"]),
     ],
     ids=[
         "lags",
@@ -125,6 +138,10 @@ def test_the_shipped_configs_pass_every_check(cfg):
         "ident-variant-group",
         "ident-variant-damping-units",
         "ident-short-trial",
+        "ml-more-trials",
+        "ml-longer-trials",
+        "ml-fit-names",
+        "ml-coverage-reversed",
     ],
 )
 def test_each_cross_key_check_names_both_keys(path, value, keys):

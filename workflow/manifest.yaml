@@ -399,6 +399,41 @@
   caption: workflow/report/identification_groups.rst
   status: built
 
+- id: identification-ml-errors
+  paper: Identification (both)
+  figure: (ours) ML error map
+  title: the whole loop by spectral maximum likelihood (Whittle), median error per quantity beside model 2's OLS and IV, per design and fit, the not-identifiable marked
+  rules: [identification_synthetic_draw_cohort, identification_synthetic_identify, identification_synthetic_gather, identification_synthetic_ml_summarise, identification_synthetic_plot_ml_errors]
+  compute:
+    - quietstance.studies.identification.synthetic.recorded_leans
+    - quietstance.studies.identification.ml.fit_ml
+    - quietstance.studies.identification.ml_tables.ml_summary
+    - quietstance.studies.identification.ml_tables.ml_targets
+  plot: quietstance.studies.identification.ml_plots.plot_ml_errors
+  outputs:
+    - results/identification/figures/ml_errors.png
+    - results/identification/figures/ml_errors.pdf
+    - results/identification/tables/ml_estimates.csv
+    - results/identification/tables/ml_summary.csv
+    - results/identification/tables/ml_targets.csv
+  caption: workflow/report/identification_ml_errors.rst
+  status: built
+
+- id: identification-coverage
+  paper: Identification (both)
+  figure: (ours) ML coverage
+  title: the coverage of the ML fit's 95 % intervals and its error spread over the Cramer-Rao bound, per quantity, design and fit
+  rules: [identification_synthetic_identify, identification_synthetic_gather, identification_synthetic_ml_summarise, identification_synthetic_plot_coverage]
+  compute:
+    - quietstance.studies.identification.ml.fit_ml
+    - quietstance.studies.identification.ml_tables.ml_summary
+  plot: quietstance.studies.identification.ml_plots.plot_coverage
+  outputs:
+    - results/identification/figures/coverage.png
+    - results/identification/figures/coverage.pdf
+  caption: workflow/report/identification_coverage.rst
+  status: built
+
 - id: identification-hbedb
   paper: Identification (both)
   figure: (ours) HBEDB stiffness and damping

@@ -227,6 +227,18 @@ identification:
     torque_lags: [1, 2, 3, 5]
     discard_s: 1.0
   identifiable_se: 0.1
+  ml:
+    fits:  # tiny: the shared small run stays quick
+      - {name: 2x40_truth, n_trials: 2, duration: 40.0, hold: truth, body: truth}
+      - {name: 1x20_population, n_trials: 1, duration: 20.0, hold: population, body: anthropometric}
+    n_starts: 1
+    max_relative_se: 0.3
+    bin_width: 0.02
+    taper: 0.2
+    targets:
+      max_k_plus_kp_error_pct: 5.0
+      max_spread_to_crlb: 1.5
+      coverage: [0.90, 0.98]
   variant:
     elderly: {k: [750.0, 100.0], b: [55.0, 10.0]}
   min_group_size: 3

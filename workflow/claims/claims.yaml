@@ -646,3 +646,37 @@
   ours: {table: results/realdata/hbedb/tables/fig2_correlations.csv, select: {pair: COP vel - dCOMaccf}, column: r}
   criterion: {tolerance: 0.1}
   reason: "in these trials the derivative of f_AP / m has half its power above 2-6 Hz, beyond the sway band, so its RMS follows force noise and tremor rather than sway; and with 5 subjects the 95 % CI of r spans most of [-1, 1]"
+
+# ------------------------------ Identification (ours): the maximum-likelihood fit's targets
+# Issue 22's targets for the spectral maximum-likelihood (Whittle) fit of the whole loop,
+# judged on the synthetic cohort (results/identification/tables/ml_summary.csv: per
+# design, fit and quantity, over subjects). The issue's numbers judge; the config's
+# identification.ml.targets, which ml_targets.csv reads, may differ from them.
+- id: ident_ml_k_plus_kp_cohort_population
+  paper: Identification (ours)
+  where: issue 22, point 4
+  statement: "ML's median |error| of K + Kp over the cohort, under its coloured noise with tau and 1/wn held at the population's (5 x 300 s, anthropometric body; OLS and IV were at 28-31 %)"
+  paper_value: "<= 5 %"
+  ours: {table: results/identification/tables/ml_summary.csv, select: {design: cohort, fit: 5x300_population, quantity: k_plus_kp}, column: ml_median_abs_error_pct}
+  criterion: {below: 5.0}
+- id: ident_ml_spread_within_bound
+  paper: Identification (ours)
+  where: issue 22, point 4
+  statement: "the largest ratio of ML's error spread over subjects to its Cramer-Rao bound, SD(estimate - true) / RMS(bound), over every design, fit and quantity whose bound is below 30 %"
+  paper_value: "<= 1.5"
+  ours: {table: results/identification/tables/ml_summary.csv, select: {identifiable: true}, column: spread_to_crlb, reduce: max}
+  criterion: {below: 1.5}
+- id: ident_ml_coverage_low
+  paper: Identification (ours)
+  where: issue 22, point 4
+  statement: "the lowest coverage of ML's 95 % intervals over subjects, over every design, fit and quantity whose bound is below 30 %"
+  paper_value: ">= 0.90"
+  ours: {table: results/identification/tables/ml_summary.csv, select: {identifiable: true}, column: coverage, reduce: min}
+  criterion: {above: 0.90}
+- id: ident_ml_coverage_high
+  paper: Identification (ours)
+  where: issue 22, point 4
+  statement: "the highest coverage of ML's 95 % intervals over subjects, over every design, fit and quantity whose bound is below 30 %"
+  paper_value: "<= 0.98"
+  ours: {table: results/identification/tables/ml_summary.csv, select: {identifiable: true}, column: coverage, reduce: max}
+  criterion: {below: 0.98}

@@ -1,8 +1,10 @@
 # The bridge between the papers (in neither): each subject's controller identified from
 # unperturbed sway, by Lee et al.'s delay-free model and by Masani et al.'s delayed PID,
 # each by OLS and by a correlation estimator, scored against the synthetic cohort's
-# truth over a sensor-noise grid; then the same on the HBEDB sample.
+# truth over a sensor-noise grid, and the whole loop by spectral maximum likelihood
+# (Whittle) beside its Cramer-Rao bound; then the same on the HBEDB sample.
 # draw_cohort -> identify (scattered over subjects) -> gather -> summarise -> plot;
+# gather -> ml_summarise -> plot_ml_errors, plot_coverage;
 # realdata_identify -> realdata_plot.
 
 IDENT = config["identification"]
@@ -22,6 +24,13 @@ IDENTIFY_KEYS = (
     "model2",
     "identifiable_se",
 )
+# the ML fits' keys the identify job reads (the targets are ml_summarise's)
+ML_FIT_KEYS = ("fits", "n_starts", "max_relative_se", "bin_width", "taper")
+# the population's 1/wn the "population" fits hold: the cohort groups' mean, by size
+POPULATION_INV_OMEGA_N = sum(
+    float(g["n"]) * float(g["gains"]["inv_omega_n"][0])
+    for g in MASANI_EXP["groups"].values()
+) / sum(float(g["n"]) for g in MASANI_EXP["groups"].values())
 
 
 scattergather:
@@ -41,9 +50,19 @@ IDENTIFICATION_OUTPUTS = [
     f"{IDENT_DIR}/tables/group_tests.csv",
     f"{IDENT_DIR}/tables/identifiability_summary.csv",
     f"{IDENT_DIR}/tables/hbedb_summary.csv",
+    f"{IDENT_DIR}/tables/ml_summary.csv",
+    f"{IDENT_DIR}/tables/ml_targets.csv",
     *expand(
         f"{IDENT_DIR}/figures/{{fig}}.{{ext}}",
-        fig=["heatmaps", "heatmaps_short", "scatter", "groups", "hbedb"],
+        fig=[
+            "heatmaps",
+            "heatmaps_short",
+            "scatter",
+            "groups",
+            "ml_errors",
+            "coverage",
+            "hbedb",
+        ],
         ext=["png", "pdf"],
     ),
 ]
@@ -80,6 +99,7 @@ rule identification_synthetic_identify:
     output:
         estimates=f"{IDENT_DIR}/tables/chunks/estimates_{{scatteritem}}.csv",
         identifiability=f"{IDENT_DIR}/tables/chunks/identifiability_{{scatteritem}}.csv",
+        ml=f"{IDENT_DIR}/tables/chunks/ml_{{scatteritem}}.csv",
     log:
         "logs/identification/identify_{scatteritem}.log",
     benchmark:
@@ -97,6 +117,8 @@ rule identification_synthetic_identify:
         study=plain({k: IDENT[k] for k in IDENTIFY_KEYS}),
         loop=LOOP.params(),
         noise_taus=[float(t) for t in MASANI_EXP["noise_time_constants"]],
+        ml=plain({k: IDENT["ml"][k] for k in ML_FIT_KEYS}),
+        population_inv_omega_n=float(POPULATION_INV_OMEGA_N),
     script:
         "../scripts/identification_synthetic_identify.py"
 
@@ -109,9 +131,13 @@ rule identification_synthetic_gather:
         identifiability=gather.identification_subjects(
             f"{IDENT_DIR}/tables/chunks/identifiability_{{scatteritem}}.csv"
         ),
+        ml=gather.identification_subjects(
+            f"{IDENT_DIR}/tables/chunks/ml_{{scatteritem}}.csv"
+        ),
     output:
         estimates=f"{IDENT_DIR}/tables/estimates.csv",
         identifiability=f"{IDENT_DIR}/tables/identifiability.csv",
+        ml=f"{IDENT_DIR}/tables/ml_estimates.csv",
     log:
         "logs/identification/gather.log",
     benchmark:
@@ -225,6 +251,76 @@ rule identification_synthetic_plot_groups:
         dpi=dpi(IDENT),
     script:
         "../scripts/identification_synthetic_plot_groups.py"
+
+
+rule identification_synthetic_ml_summarise:
+    input:
+        ml=rules.identification_synthetic_gather.output.ml,
+        estimates=rules.identification_synthetic_gather.output.estimates,
+    output:
+        summary=f"{IDENT_DIR}/tables/ml_summary.csv",
+        targets=f"{IDENT_DIR}/tables/ml_targets.csv",
+    log:
+        "logs/identification/ml_summarise.log",
+    benchmark:
+        "benchmarks/identification/ml_summarise.tsv"
+    conda:
+        QUIETSTANCE_ENV
+    params:
+        default_sensors=plain(IDENT["default_sensors"]),
+        max_relative_se=float(IDENT["ml"]["max_relative_se"]),
+        targets=plain(IDENT["ml"]["targets"]),
+    script:
+        "../scripts/identification_synthetic_ml_summarise.py"
+
+
+rule identification_synthetic_plot_ml_errors:
+    input:
+        summary=rules.identification_synthetic_ml_summarise.output.summary,
+    output:
+        png=report(
+            f"{IDENT_DIR}/figures/ml_errors.png",
+            caption="../report/identification_ml_errors.rst",
+            category="Identification (ours)",
+            subcategory="Synthetic cohort",
+        ),
+        pdf=f"{IDENT_DIR}/figures/ml_errors.pdf",
+    log:
+        "logs/identification/plot_ml_errors.log",
+    benchmark:
+        "benchmarks/identification/plot_ml_errors.tsv"
+    conda:
+        QUIETSTANCE_ENV
+    params:
+        dpi=dpi(IDENT),
+    script:
+        "../scripts/identification_synthetic_plot_ml_errors.py"
+
+
+rule identification_synthetic_plot_coverage:
+    input:
+        summary=rules.identification_synthetic_ml_summarise.output.summary,
+    output:
+        png=report(
+            f"{IDENT_DIR}/figures/coverage.png",
+            caption="../report/identification_coverage.rst",
+            category="Identification (ours)",
+            subcategory="Synthetic cohort",
+        ),
+        pdf=f"{IDENT_DIR}/figures/coverage.pdf",
+    log:
+        "logs/identification/plot_coverage.log",
+    benchmark:
+        "benchmarks/identification/plot_coverage.tsv"
+    conda:
+        QUIETSTANCE_ENV
+    params:
+        targets=plain(
+            {k: IDENT["ml"]["targets"][k] for k in ("max_spread_to_crlb", "coverage")}
+        ),
+        dpi=dpi(IDENT),
+    script:
+        "../scripts/identification_synthetic_plot_coverage.py"
 
 
 rule identification_realdata_identify:

@@ -933,7 +933,7 @@ properties:
       noise.
     type: object
     additionalProperties: false
-    required: [seed, fs, recording, n_trials, durations, transient, designs, white_sd_n3, sensors, default_sensors, model1, model2, identifiable_se, variant, min_group_size, references, chunks]
+    required: [seed, fs, recording, n_trials, durations, transient, designs, white_sd_n3, sensors, default_sensors, model1, model2, identifiable_se, ml, variant, min_group_size, references, chunks]
     properties:
       seed: {description: "Root seed of the simulations and the sensor noise; not from the paper.", type: integer, minimum: 0, default: 20210301}
       fs:
@@ -1111,6 +1111,124 @@ properties:
         exclusiveMinimum: 0
         maximum: 1
         default: 0.1
+      ml:
+        description: >
+          The spectral maximum-likelihood (Whittle) fit of each subject's whole loop
+          (quietstance.identification.whittle.fit_whittle; issue 22, point 4), not from
+          the paper: the default cohort's recorded lean at the default laser noise
+          (default_sensors.laser_d; the regressions' own data at that cell, over the
+          laser height) is fitted under each fit below, beside the Cramer-Rao bound of
+          the same design at the subject's truth (whittle_bound.whittle_crlb, the true
+          body, the same free parameters). The noise model follows the design: "white"
+          holds n1 and n2 at 0 (known absent) and fits the white torque noise's SD;
+          "cohort" fits the three amplitudes with the time constants
+          masani2014.experiment.noise_time_constants. The five gains and the white
+          sensor noise's SD are always free (the sensor's held at 0 if the laser is
+          noise-free). The lab's filter given to the fit is recording.lowpass at the
+          simulation step (filter_rate = 1 / recording.dt), none for the sampled
+          recording. The variant cohort is not fitted. Run in the identify jobs, so the
+          simulated trials are reused.
+        type: object
+        additionalProperties: false
+        required: [fits, n_starts, max_relative_se, bin_width, taper, targets]
+        properties:
+          fits:
+            description: >
+              The fits, each reported; not from the paper. A fit takes the first
+              n_trials trials (at most identification.n_trials) cut to duration s (at
+              most the longest of identification.durations). hold: "truth" holds tau and
+              1/wn at the subject's own values (the calibration reading: what the
+              reviewer's bound with "tau and 1/wn known" assumes); "population" at the
+              population's (the loop's tau, loop.tau, and the cohort groups' mean 1/wn,
+              weighted by their sizes: what a lab knows); "free" estimates both. body:
+              "truth" gives the fit the subject's own m, h and I; "anthropometric" the
+              regression from mass and height (Masani et al. 2014, Section 2.1.3), as
+              the regressions use. The defaults: the calibration case, the lab's case,
+              everything free (each at the issue's 5 x 300 s), and the HBEDB-like
+              design (3 x 60 s, what the HBEDB records per condition, with the lab's
+              knowledge).
+            type: array
+            minItems: 1
+            items:
+              type: object
+              additionalProperties: false
+              required: [name, n_trials, duration, hold, body]
+              properties:
+                name: {description: "The fit's name in the tables and figures (distinct); not from the paper.", type: string, pattern: "^[A-Za-z0-9_.+-]+$", default: 5x300_truth}
+                n_trials: {description: "Trials pooled (the first ones); not from the paper.", type: integer, minimum: 1, maximum: 100, default: 5}
+                duration: {description: "Length of each trial (s), from its start; at least 5 s (the Whittle fit's shortest trial, which must resolve the sway below 1 Hz); not from the paper.", type: number, minimum: 5.0, default: 300.0}
+                hold: {description: "Where tau and 1/wn are held (above); not from the paper.", enum: [truth, population, free], default: truth}
+                body: {description: "The pendulum given to the fit (above); not from the paper. The subject's own is named 'truth', not 'true', which YAML would read as a boolean.", enum: [truth, anthropometric], default: truth}
+            default:
+              - {name: 5x300_truth, n_trials: 5, duration: 300.0, hold: truth, body: truth}
+              - {name: 5x300_population, n_trials: 5, duration: 300.0, hold: population, body: anthropometric}
+              - {name: 5x300_free, n_trials: 5, duration: 300.0, hold: free, body: truth}
+              - {name: hbedb_3x60, n_trials: 3, duration: 60.0, hold: population, body: anthropometric}
+          n_starts:
+            description: >
+              Starts of each fit, the best likelihood kept (all reported: the winning
+              start's index is a column); not from the paper. The first is Masani et
+              al.'s average loop (whittle.DEFAULT_START), the others uniform within the
+              fit's bounds (whittle.DEFAULT_BOUNDS, the config's gain grid widened),
+              seeded by the study's seed, the subject, the design and the fit. 4, as
+              the tool's default: the K - Kp and B - Kd ridges are flat, and one start
+              can stop on them.
+            type: integer
+            minimum: 1
+            maximum: 50
+            default: 4
+          max_relative_se:
+            description: >
+              A quantity whose Cramer-Rao relative SE exceeds this is "not identifiable"
+              (the fit's own reading of its SE, and the summary's verdict from the
+              bound at the truth), and the tables say so beside its number; not from
+              the paper: 0.3, issue 22's line ("for every quantity whose bound is below
+              30 %"). Its 95 % interval then spans more than +-60 % of the value.
+            type: number
+            exclusiveMinimum: 0
+            maximum: 10
+            default: 0.3
+          bin_width:
+            description: >
+              Relative width of the log-spaced bins the periodogram's ordinates are
+              pooled in (fit_whittle's bin_width; 0 fits every ordinate); not from the
+              paper: 0.02, the tool's default, an error of order bin_width^2 in the
+              log-spectrum's curvature for a tenfold faster fit.
+            type: number
+            minimum: 0
+            maximum: 0.5
+            default: 0.02
+          taper:
+            description: >
+              The Tukey taper's tapered fraction of each trial (fit_whittle's taper; 0
+              none, 1 Hann); not from the paper: 0.2, the tool's default: the
+              untapered periodogram's leakage from the sway's peak swamps the spectrum's
+              weak ends (the integral action's dip, the sensor floor) and biases the
+              fit there by many SEs. The fit's SEs are inflated by the taper's variance
+              factor (1.12 at 0.2); the bound it is compared with is not.
+            type: number
+            minimum: 0
+            maximum: 1
+            default: 0.2
+          targets:
+            description: >
+              Issue 22's targets for the ML fit, judged in ml_targets.csv (pass or
+              fail; nothing is tuned to pass) and again, at the issue's own numbers, in
+              the claims; not from the paper.
+            type: object
+            additionalProperties: false
+            required: [max_k_plus_kp_error_pct, max_spread_to_crlb, coverage]
+            properties:
+              max_k_plus_kp_error_pct: {description: "Under the cohort's coloured noise with tau and 1/wn held at the population's (every 'population' fit), ML's median |error| of K + Kp over subjects is at most this (%); issue 22: 5 (OLS and IV were at 28-31 % there).", type: number, exclusiveMinimum: 0, default: 5.0}
+              max_spread_to_crlb: {description: "Where the bound's median relative SE is at most max_relative_se, ML's error spread over subjects, SD(estimate - true) / RMS(bound's SE), is at most this; issue 22: 1.5.", type: number, exclusiveMinimum: 0, default: 1.5}
+              coverage:
+                description: "There too, the share of subjects whose 95 % interval holds the truth lies in [low, high]; issue 22: 0.90-0.98."
+                type: array
+                minItems: 2
+                maxItems: 2
+                items: {type: number, minimum: 0, maximum: 1}
+                default: [0.90, 0.98]
+            default: {max_k_plus_kp_error_pct: 5.0, max_spread_to_crlb: 1.5, coverage: [0.90, 0.98]}
       variant:
         description: >
           The cohort variant with a true group difference: per group, gain

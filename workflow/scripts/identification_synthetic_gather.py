@@ -27,6 +27,13 @@ ident = pd.concat(
     ],
     ignore_index=True,
 ).sort_values(["id", "record_s", "quantity"], kind="stable")
+# the ML rows in subject order, each subject's designs, fits and quantities as fitted
+ml = pd.concat(
+    [pd.read_csv(f, dtype={"id": str}) for f in snakemake.input.ml], ignore_index=True
+).sort_values("id", kind="stable")
 write_table(estimates.reset_index(drop=True), snakemake.output.estimates)
+write_table(ml.reset_index(drop=True), snakemake.output.ml)
 write_table(ident.reset_index(drop=True), snakemake.output.identifiability)
-log.info("%d estimates of %d subjects", len(estimates), estimates["id"].nunique())
+log.info(
+    "%d estimates of %d subjects; %d ML rows", len(estimates), estimates["id"].nunique(), len(ml)
+)

@@ -1,6 +1,7 @@
 """Identification: one chunk of the cohort's subjects (scatter item "i-of-n"), every
 design, trial length and sensor-noise cell; the variant cohort's changed subjects at the
-default sensor noise and the longest trials."""
+default sensor noise and the longest trials; and the default cohort's maximum-likelihood
+(Whittle) fits of the same recordings at the default laser noise."""
 
 import time
 
@@ -8,7 +9,13 @@ import numpy as np
 import pandas as pd
 
 from quietstance.io import setup_logging, write_table
-from quietstance.studies.identification.synthetic import changed_subjects, identify_subject
+from quietstance.studies.identification.ml import ML_COLUMNS, fit_ml
+from quietstance.studies.identification.synthetic import (
+    changed_subjects,
+    identify_subject,
+    recorded_leans,
+    simulate_subject,
+)
 from quietstance.studies.identification.truth import identifiability
 from quietstance.studies.masani2014.settings import LoopSettings
 
@@ -38,19 +45,57 @@ common = {
 changed = changed_subjects(default, variant)
 mine = [i for i in range(len(default)) if i % chunks == item - 1]
 mine_variant = [i for i in range(len(changed)) if i % chunks == item - 1]
+ml = p.ml
+ml_common = {
+    "fits": ml["fits"],
+    "fs": float(s["fs"]),
+    "loop": loop,
+    "noise_taus": p.noise_taus,
+    "white_sd_n3": float(s["white_sd_n3"]),
+    "laser_sd": float(s["default_sensors"]["laser_d"]),
+    "population_inv_omega_n": float(p.population_inv_omega_n),
+    "n_starts": int(ml["n_starts"]),
+    "max_relative_se": float(ml["max_relative_se"]),
+    "bin_width": float(ml["bin_width"]),
+    "taper": float(ml["taper"]),
+    "seed": int(s["seed"]),
+    "recording": s["recording"],
+}
+simulation = {
+    k: common[k]
+    for k in ("n_trials", "transient", "fs", "loop", "noise_taus", "white_sd_n3", "seed")
+}
 started = time.perf_counter()
-tables, ident = [], []
+tables, ident, ml_tables, ml_seconds = [], [], [], 0.0
 for done, i in enumerate(mine, start=1):
     subject = default.iloc[i].to_dict()
+    recorded = {
+        design: simulate_subject(
+            subject,
+            design,
+            duration=max(s["durations"]),
+            recording=s["recording"],
+            **simulation,
+        )
+        for design in s["designs"]
+    }
     tables.append(
         identify_subject(
             subject,
             durations=s["durations"],
             laser_sds=s["sensors"]["laser_d"],
             cop_sds=s["sensors"]["cop_ap"],
+            recorded=recorded,
             **common,
         ).assign(cohort="default")
     )
+    ml_started = time.perf_counter()
+    for design, trials in recorded.items():
+        leans = recorded_leans(
+            subject, trials, design=design, laser_sd=ml_common["laser_sd"], seed=int(s["seed"])
+        )
+        ml_tables.append(fit_ml(subject, design, leans, **ml_common))
+    ml_seconds += time.perf_counter() - ml_started
     ident.append(
         identifiability(
             subject,
@@ -59,7 +104,13 @@ for done, i in enumerate(mine, start=1):
             target=float(s["identifiable_se"]),
         )
     )
-    log.info("%d/%d subjects identified (%.0f s)", done, len(mine), time.perf_counter() - started)
+    log.info(
+        "%d/%d subjects identified (%.0f s, of which ML %.0f s)",
+        done,
+        len(mine),
+        time.perf_counter() - started,
+        ml_seconds,
+    )
 for i in mine_variant:
     subject = changed.iloc[i].to_dict()
     tables.append(
@@ -105,3 +156,15 @@ write_table(
     pd.concat(ident, ignore_index=True) if ident else pd.DataFrame(),
     snakemake.output.identifiability,
 )
+ml_out = (
+    pd.concat(ml_tables, ignore_index=True)[ML_COLUMNS]
+    if ml_tables
+    else pd.DataFrame(columns=ML_COLUMNS)
+)
+log.info(
+    "ML: %d fits in %.1f s; %d rows note a singular information",
+    len(ml_out.groupby(["id", "design", "fit"])),
+    ml_seconds,
+    (ml_out["note"].fillna("") != "").sum(),
+)
+write_table(ml_out, snakemake.output.ml)

@@ -308,6 +308,7 @@ def _identification(cfg: Mapping[str, Any], workdir: Path) -> Iterator[str]:
             f"config key '{where}.model2.inv_omega_n_grid' has min {grid['min']} and max "
             f"{grid['max']}: min must be below max"
         )
+    yield from _identification_ml(ident)
     need = (
         ident["model2"]["discard_s"]
         + tau
@@ -319,6 +320,36 @@ def _identification(cfg: Mapping[str, Any], workdir: Path) -> Iterator[str]:
             f"config key '{where}.durations' has a {short}-s trial, too short: the discarded "
             f"start, the delay and the lags take {need:.2f} s of it (give at least "
             f"{2 * need:.1f} s)"
+        )
+
+
+def _identification_ml(ident: Mapping[str, Any]) -> Iterator[str]:
+    """Check the ML fits against the trials the identification simulates."""
+    where = "identification.ml"
+    ml = ident.get("ml")
+    if not ml:
+        return
+    names = [fit["name"] for fit in ml["fits"]]
+    repeated = _repeats(names)
+    if repeated:
+        yield f"config key '{where}.fits' repeats the fit names {repeated}: each names one fit"
+    longest = max(ident["durations"])
+    for i, fit in enumerate(ml["fits"]):
+        if fit["n_trials"] > ident["n_trials"]:
+            yield (
+                f"config key '{where}.fits.{i}.n_trials' is {fit['n_trials']}, but "
+                f"'identification.n_trials' simulates only {ident['n_trials']} trials"
+            )
+        if fit["duration"] > longest:
+            yield (
+                f"config key '{where}.fits.{i}.duration' is {fit['duration']} s, longer than the "
+                f"trials 'identification.durations' simulates (at most {longest} s)"
+            )
+    low, high = ml["targets"]["coverage"]
+    if not low < high:
+        yield (
+            f"config key '{where}.targets.coverage' is {[low, high]}: the low bound must be "
+            "below the high"
         )
 
 
