@@ -1,7 +1,7 @@
 """The identification study's tables: errors against the truth, bias, identifiability, groups.
 
 Studies layer: imports :mod:`quietstance.stats`, :mod:`quietstance.models.body` and
-pandas.
+pandas. The maximum-likelihood fits' summaries are in :mod:`.ml_tables`.
 """
 
 from __future__ import annotations
