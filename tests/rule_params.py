@@ -95,10 +95,14 @@ STRING_EDITS = {
 COMPANION_EDITS = {
     "realdata.hbedb.group_column": {"realdata.hbedb.groups": ["F", "M"]},
 }
-# Numbers that must be one of a grid's values: another value of that grid.
+# Keys the generic edits cannot leave valid, and valid values to try (a number that
+# must be one of a grid's values: another value of that grid).
 VALUE_EDITS = {
     "identification.default_sensors.laser_d": [0.0],
     "identification.default_sensors.cop_ap": [0.0],
+    # a (low, high) pair within [0, 1]: the generic edits (the high end x 1.1 or x 0.9)
+    # leave it above 1 or below its low end
+    "identification.ml.targets.coverage": [[0.9, 0.97]],
 }
 
 

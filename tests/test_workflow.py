@@ -145,7 +145,15 @@ EXPERIMENT_TARGETS = [
 
 def test_identification_outputs_exist_and_are_sane(small_run):
     ident = small_run / "results/identification"
-    for fig in ("heatmaps", "heatmaps_short", "scatter", "groups", "hbedb"):
+    for fig in (
+        "heatmaps",
+        "heatmaps_short",
+        "scatter",
+        "groups",
+        "hbedb",
+        "ml_errors",
+        "coverage",
+    ):
         assert (ident / "figures" / f"{fig}.png").read_bytes().startswith(b"\x89PNG")
     cfg = small_config()["identification"]
     summary = pd.read_csv(ident / "tables/error_summary.csv")
@@ -172,6 +180,17 @@ def test_identification_outputs_exist_and_are_sane(small_run):
     assert hbedb["subject"].nunique() == 5 and hbedb["normalised"].notna().all()
     log = (small_run / "logs/identification/identify_1-of-2.log").read_text()
     assert re.search(r"\d+/\d+ subjects identified", log), "no progress in the log"
+    # the ML fits: every subject, design and fit; its summary beside OLS and IV
+    ml = pd.read_csv(ident / "tables/ml_estimates.csv", dtype={"id": str})
+    fits = [f["name"] for f in cfg["ml"]["fits"]]
+    assert ml.groupby(["id", "design", "fit"]).ngroups == n_subjects * 2 * len(fits)
+    assert set(ml["status"]) <= {"identified", "not identifiable"}
+    ml_summary = pd.read_csv(ident / "tables/ml_summary.csv")
+    assert set(ml_summary["fit"]) == set(fits) and set(ml_summary["design"]) == {"white", "cohort"}
+    k = ml_summary[(ml_summary["quantity"] == "k_plus_kp") & (ml_summary["design"] == "white")]
+    assert (k["ml_median_abs_error_pct"] < 15).all() and k["ols_median_abs_error_pct"].notna().all()
+    targets = pd.read_csv(ident / "tables/ml_targets.csv")
+    assert {"k_plus_kp_error", "coverage"} <= set(targets["target"])
 
 
 def test_the_analysis_runs_on_real_recordings_through_snakemake(small_run, tmp_path):
@@ -447,6 +466,10 @@ def test_nothing_to_do_after_a_full_run(small_run):
                 "identification_synthetic_plot_heatmaps",
                 "identification_synthetic_plot_scatter",
                 "identification_synthetic_plot_groups",
+                "identification_synthetic_ml_summarise",
+                "identification_synthetic_plot_ml_errors",
+                "identification_synthetic_plot_coverage",
+                "claims_judge",  # it judges the ML fit's targets
                 "all",
             },
         ),

@@ -403,7 +403,7 @@
   paper: Identification (both)
   figure: (ours) ML error map
   title: the whole loop by spectral maximum likelihood (Whittle), median error per quantity beside model 2's OLS and IV, per design and fit, the not-identifiable marked
-  rules: [identification_synthetic_draw_cohort, identification_synthetic_identify, identification_synthetic_gather, identification_synthetic_ml_summarise, identification_synthetic_plot_ml_errors]
+  rules: [identification_synthetic_draw_cohort, identification_synthetic_identify, identification_synthetic_gather, identification_synthetic_ml_summarise, identification_synthetic_ml_targets, identification_synthetic_plot_ml_errors]
   compute:
     - quietstance.studies.identification.synthetic.recorded_leans
     - quietstance.studies.identification.ml.fit_ml

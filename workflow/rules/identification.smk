@@ -4,7 +4,7 @@
 # truth over a sensor-noise grid, and the whole loop by spectral maximum likelihood
 # (Whittle) beside its Cramer-Rao bound; then the same on the HBEDB sample.
 # draw_cohort -> identify (scattered over subjects) -> gather -> summarise -> plot;
-# gather -> ml_summarise -> plot_ml_errors, plot_coverage;
+# gather -> ml_summarise -> ml_targets, plot_ml_errors, plot_coverage;
 # realdata_identify -> realdata_plot.
 
 IDENT = config["identification"]
@@ -259,7 +259,6 @@ rule identification_synthetic_ml_summarise:
         estimates=rules.identification_synthetic_gather.output.estimates,
     output:
         summary=f"{IDENT_DIR}/tables/ml_summary.csv",
-        targets=f"{IDENT_DIR}/tables/ml_targets.csv",
     log:
         "logs/identification/ml_summarise.log",
     benchmark:
@@ -269,9 +268,25 @@ rule identification_synthetic_ml_summarise:
     params:
         default_sensors=plain(IDENT["default_sensors"]),
         max_relative_se=float(IDENT["ml"]["max_relative_se"]),
-        targets=plain(IDENT["ml"]["targets"]),
     script:
         "../scripts/identification_synthetic_ml_summarise.py"
+
+
+rule identification_synthetic_ml_targets:
+    input:
+        summary=rules.identification_synthetic_ml_summarise.output.summary,
+    output:
+        targets=f"{IDENT_DIR}/tables/ml_targets.csv",
+    log:
+        "logs/identification/ml_targets.log",
+    benchmark:
+        "benchmarks/identification/ml_targets.tsv"
+    conda:
+        QUIETSTANCE_ENV
+    params:
+        targets=plain(IDENT["ml"]["targets"]),
+    script:
+        "../scripts/identification_synthetic_ml_targets.py"
 
 
 rule identification_synthetic_plot_ml_errors:
