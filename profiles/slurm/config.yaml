@@ -40,12 +40,18 @@ default-resources:
 set-resources:
   claims_judge: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   identification_synthetic_draw_cohort: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
-  identification_synthetic_identify: {mem_mb: 750, runtime: 5, cpus_per_task: 1}
+  # the ML fits add about 45 s of CPU per subject (not yet measured by a full run): 25
+  # subjects per job, ten times about 25 min
+  identification_synthetic_identify: {mem_mb: 750, runtime: 250, cpus_per_task: 1}
   identification_synthetic_gather: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   identification_synthetic_summarise: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   identification_synthetic_plot_heatmaps: {mem_mb: 750, runtime: 5, cpus_per_task: 1}
   identification_synthetic_plot_scatter: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   identification_synthetic_plot_groups: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  identification_synthetic_ml_summarise: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  identification_synthetic_ml_targets: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  identification_synthetic_plot_ml_errors: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
+  identification_synthetic_plot_coverage: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   identification_realdata_identify: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   identification_realdata_plot: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   lee2021_dip_identify: {mem_mb: 1250, runtime: 5, cpus_per_task: 1}
