@@ -40,6 +40,7 @@ from ..models.neuromuscular import nms_discrete
 from ..posturography import Differentiator
 from ..rng import make_rng
 from .kernel import (
+    N_RAW,
     QUANTITIES,
     Accumulators,
     NoiseInputs,
@@ -62,14 +63,16 @@ class SimulationResult:
 
     Attributes
     ----------
-    cov : ndarray, shape (B, Q, 3, 3)
+    cov : ndarray, shape (B, Q, 3, 3), or None
         ``cov[b, q, i, j]``: covariance (mean removed, over the analysed window) of
         quantity ``QUANTITIES[q]`` between the responses of system b to unit-variance
         sources i and j, in the quantity's SI unit squared (NaN for the rate
-        quantities of a ``rates=False`` simulation).
-    examples : dict of int to ndarray, shape (Q, 3, n)
-        For each example system (by batch position): every quantity's response to each
-        unit source over the example window (NaN as ``cov``).
+        quantities of a ``rates=False`` simulation); None when the simulation was
+        asked for no covariances.
+    examples : dict of int to ndarray, shape (R, 3, n)
+        For each example system (by batch position): the response of each of the R
+        example quantities (every quantity, R = Q, unless fewer were asked for) to
+        each unit source over the example window (NaN as ``cov``).
     example_time : ndarray, shape (n,)
         Times of the example samples (s) from the start of the analysed window.
 
@@ -104,6 +107,8 @@ def simulate_batch(
     label: str = "simulation",
     sources: Sequence[bool] | None = None,
     rates: bool = True,
+    covariances: bool = True,
+    example_quantities: Sequence[str] | None = None,
 ) -> SimulationResult:
     """Simulate every system of the batch with each of its three unit noise sources.
 
@@ -148,6 +153,13 @@ def simulate_batch(
     rates : bool, default True
         False: simulate COP and COM only (a recording's raw signals), in about half
         the time; every other quantity's covariances and examples are NaN.
+    covariances : bool, default True
+        False: skip the covariances (the result's ``cov`` is None), for a caller that
+        needs only the example series; the series do not change.
+    example_quantities : sequence of str, optional
+        The quantities (:data:`.kernel.QUANTITIES`) whose example series are kept, in
+        this order; default all of them. A recording needs only ``("cop", "com")``:
+        the other series then cost no memory.
 
     Returns
     -------
@@ -159,7 +171,8 @@ def simulate_batch(
     ValueError
         If ``tau / dt`` is not a positive integer, the lengths are not positive, the
         batch mixes derivative forms, the noise arguments do not match the batch,
-        ``rates`` is not a bool, or no differentiator is given for the rates.
+        ``rates`` or ``covariances`` is not a bool, ``example_quantities`` names an
+        unknown or repeated quantity, or no differentiator is given for the rates.
 
     Examples
     --------
@@ -174,10 +187,15 @@ def simulate_batch(
     (1, 12, 3, 3)
     >>> bool(np.all(np.linalg.eigvalsh(r.cov[0]) > -1e-12))  # covariances are PSD
     True
+    >>> raw = simulate_batch(s, np.array([[5.0, 5.0, 0.25]]), keys=[(0,)], seed=1,
+    ...                      dt=0.001, duration=5.0, transient=1.0, differentiator=None,
+    ...                      rates=False, covariances=False, example_systems=[0],
+    ...                      example_window=5.0, example_quantities=["cop", "com"])
+    >>> raw.cov is None, raw.examples[0].shape  # COP and COM of each source, 5000 steps
+    (True, (2, 3, 5000))
     """
     dt = real("dt", dt, minimum=0, strict=True)
     example_stride = integer("example_stride", example_stride, minimum=1)
-    dt = real("dt", dt, minimum=0, strict=True)
     seed = integer("seed", seed, minimum=0)
     example_window = real("example_window", example_window, minimum=0)
     progress_every = real("progress_every", progress_every, minimum=0, strict=True)
@@ -196,12 +214,16 @@ def simulate_batch(
     )
     settings = RunSettings(
         filtered=filtered,
-        rates=_check_rates(rates),
+        rates=_check_flag("rates", rates),
         sos=_smoothing(differentiator, rates, dt),
         dt=dt,
         n_transient=n_transient,
         ex_stride=max(1, int(example_stride)),
+        covariances=_check_flag("covariances", covariances),
     )
+    ex_quantities = _example_quantities(example_quantities)
+    ex_rows = np.full(len(QUANTITIES), -1, dtype=np.int64)
+    ex_rows[ex_quantities] = np.arange(len(ex_quantities))
     active = np.ones(3, dtype=np.bool_) if sources is None else np.array(sources, dtype=np.bool_)
     if active.shape != (3,):
         raise ValueError(f"sources must be three booleans (n1, n2, n3); got {sources!r}")
@@ -212,7 +234,7 @@ def simulate_batch(
         for name in ("h", "m", "inertia", "kp", "ki", "kd", "k", "b", "inv_omega_n")
     }
     nms_cache: dict[float, tuple[np.ndarray, np.ndarray]] = {}
-    cov = np.empty((systems.size, len(QUANTITIES), 3, 3))
+    cov = np.empty((systems.size, len(QUANTITIES), 3, 3)) if settings.covariances else None
     examples: dict[int, np.ndarray] = {}
     progress = _Progress(label, systems.size, progress_every)
     for bi in range(systems.size):
@@ -228,7 +250,8 @@ def simulate_batch(
         acc = Accumulators(
             gram=np.zeros((len(QUANTITIES), 3, 3)),
             sums=np.zeros((len(QUANTITIES), 3)),
-            examples=np.zeros((len(QUANTITIES), 3, n_ex if bi in wanted else 0)),
+            examples=np.zeros((len(ex_quantities), 3, n_ex if bi in wanted else 0)),
+            example_rows=ex_rows,
         )
         system = _coefficients(
             fields,
@@ -240,8 +263,11 @@ def simulate_batch(
             nms_cache[iw],
         )
         run_system(system, noise, settings, acc)
-        cov[bi] = _covariance(acc, n_steps - n_transient, settings.rates)
+        if cov is not None:
+            cov[bi] = _covariance(acc, n_steps - n_transient, settings.rates)
         if bi in wanted:
+            if not settings.rates:  # the rate quantities' series were not simulated
+                acc.examples[ex_quantities >= N_RAW] = np.nan
             examples[bi] = acc.examples
         progress.update(bi + 1)
     return SimulationResult(
@@ -290,11 +316,30 @@ def _check_noise(
     return noise_taus
 
 
-def _check_rates(rates: bool) -> bool:
-    """Refuse a ``rates`` that is not a bool."""
-    if not isinstance(rates, (bool, np.bool_)):
-        raise ValueError(f"simulate_batch: rates must be True or False; got {rates!r}")
-    return bool(rates)
+def _check_flag(name: str, value: bool) -> bool:
+    """Refuse a flag (``rates``, ``covariances``) that is not a bool."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"simulate_batch: {name} must be True or False; got {value!r}")
+    return bool(value)
+
+
+def _example_quantities(names: Sequence[str] | None) -> np.ndarray:
+    """Return the kernel indices of the example quantities (all by default)."""
+    known = list(QUANTITIES)
+    if names is None:
+        return np.arange(len(known))
+    if isinstance(names, str) or not all(isinstance(n, str) for n in names):
+        raise ValueError(
+            f"simulate_batch: example_quantities must be a sequence of quantity names; "
+            f"got {names!r}"
+        )
+    unknown = [n for n in names if n not in known]
+    if unknown or len(set(names)) != len(names) or not len(names):
+        raise ValueError(
+            f"simulate_batch: example_quantities must name distinct quantities among "
+            f"{known}; got {list(names)!r}"
+        )
+    return np.array([known.index(n) for n in names], dtype=np.int64)
 
 
 def _smoothing(differentiator: Differentiator | None, rates: bool, dt: float) -> np.ndarray:
@@ -357,8 +402,7 @@ def _covariance(acc: Accumulators, count: int, rates: bool) -> np.ndarray:
     mean = acc.sums / count
     cov = gram / count - mean[:, :, None] * mean[:, None, :]
     if not rates:
-        cov[2:] = np.nan
-        acc.examples[2:] = np.nan
+        cov[N_RAW:] = np.nan
     return cov
 
 

@@ -187,10 +187,13 @@ class RunSettings(NamedTuple):
         Steps discarded before the analysed window.
     ex_stride : int
         Keep every ``ex_stride``-th sample of the example series, >= 1.
+    covariances : bool
+        Accumulate the Gram sums (False: they stay zero, for a caller that keeps only
+        the example series).
 
     Examples
     --------
-    >>> RunSettings(False, True, np.zeros((1, 6)), 0.001, 1000, 1).dt
+    >>> RunSettings(False, True, np.zeros((1, 6)), 0.001, 1000, 1, True).dt
     0.001
     """
 
@@ -200,6 +203,7 @@ class RunSettings(NamedTuple):
     dt: float
     n_transient: int
     ex_stride: int
+    covariances: bool
 
 
 class Accumulators(NamedTuple):
@@ -211,19 +215,23 @@ class Accumulators(NamedTuple):
         Sums of products of the three responses of each quantity (upper triangle).
     sums : ndarray, shape (Q, 3)
         Sums of the responses.
-    examples : ndarray, shape (Q, 3, n_ex)
-        Example series (n_ex may be 0).
+    examples : ndarray, shape (R, 3, n_ex)
+        Example series of R quantities (n_ex may be 0).
+    example_rows : ndarray of int, shape (Q,)
+        The row of ``examples`` that keeps each quantity's series, -1 for none.
 
     Examples
     --------
-    >>> a = Accumulators(np.zeros((12, 3, 3)), np.zeros((12, 3)), np.zeros((12, 3, 0)))
-    >>> a.gram.shape
-    (12, 3, 3)
+    >>> a = Accumulators(np.zeros((12, 3, 3)), np.zeros((12, 3)), np.zeros((2, 3, 0)),
+    ...                  np.array([0, 1] + [-1] * 10))
+    >>> a.gram.shape, a.examples.shape
+    ((12, 3, 3), (2, 3, 0))
     """
 
     gram: np.ndarray
     sums: np.ndarray
     examples: np.ndarray
+    example_rows: np.ndarray
 
 
 def discretised_loop(
@@ -304,6 +312,10 @@ def discretised_loop(
     return zoh_ss(a, bu, dt)
 
 
+CHUNK = 1024
+"""Steps each path runs before the kernel adds the chunk to the Gram sums."""
+
+
 @njit(cache=True)
 def run_system(system, noise, settings, acc):  # pragma: no cover
     """Run one system with its three unit noise sources over every step (module doc).
@@ -313,6 +325,11 @@ def run_system(system, noise, settings, acc):  # pragma: no cover
     accumulated in place. The paths are independent, so an inactive source leaves the
     others unchanged; with ``settings.rates`` False the quantities after COP and COM
     stay zero (COP and COM do not depend on them).
+
+    The paths run one after another over chunks of :data:`CHUNK` steps, each path's
+    state held in scalars; the Gram sums are then accumulated over the chunk step by
+    step, in the order of the steps, so that every sum adds the same terms in the same
+    order as a step-by-step loop over the three paths would.
     """
     phi, gam_u, gam_n = system.phi, system.gam_u, system.gam_n
     kp, ki, kd, dn = system.kp, system.ki, system.kd, system.derivative_n
@@ -322,111 +339,176 @@ def run_system(system, noise, settings, acc):  # pragma: no cover
     xi, ou_a, ou_c, active = noise.xi, noise.ou_a, noise.ou_c, noise.active
     filtered, rates, sos, dt = settings.filtered, settings.rates, settings.sos, settings.dt
     n_transient, ex_stride = settings.n_transient, settings.ex_stride
-    gram, sums, examples = acc.gram, acc.sums, acc.examples
+    covariances = settings.covariances
+    gram, sums, examples, ex_rows = acc.gram, acc.sums, acc.examples, acc.example_rows
     n = phi.shape[0]
+    six = n == 6
     n_steps = xi.shape[0] - 1
+    n_sec = sos.shape[0]
+    n_q = N_QUANTITIES if rates else N_RAW
+    inv_dt = 1.0 / dt
+    n_ex = examples.shape[2]
+    # the coefficients as scalars (a 5-state system's sixth row and column unused)
+    p = np.zeros((6, 6))
+    p[:n, :n] = phi
+    gu = np.zeros(6)
+    gu[:n] = gam_u
+    gn = np.zeros((3, 6))
+    gn[:, :n] = gam_n
+    p00, p01, p02, p03, p04, p05 = p[0, 0], p[0, 1], p[0, 2], p[0, 3], p[0, 4], p[0, 5]
+    p10, p11, p12, p13, p14, p15 = p[1, 0], p[1, 1], p[1, 2], p[1, 3], p[1, 4], p[1, 5]
+    p20, p21, p22, p23, p24, p25 = p[2, 0], p[2, 1], p[2, 2], p[2, 3], p[2, 4], p[2, 5]
+    p30, p31, p32, p33, p34, p35 = p[3, 0], p[3, 1], p[3, 2], p[3, 3], p[3, 4], p[3, 5]
+    p40, p41, p42, p43, p44, p45 = p[4, 0], p[4, 1], p[4, 2], p[4, 3], p[4, 4], p[4, 5]
+    p50, p51, p52, p53, p54, p55 = p[5, 0], p[5, 1], p[5, 2], p[5, 3], p[5, 4], p[5, 5]
+    gu0, gu1, gu2, gu3, gu4, gu5 = gu[0], gu[1], gu[2], gu[3], gu[4], gu[5]
+    kdn = kd * dn
+    nb0, nb1, nb2, na1, na2 = nms_b[0], nms_b[1], nms_b[2], nms_a[1], nms_a[2]
+    # each path's state between chunks
+    xs = np.zeros((3, 6))
     nvp3 = np.zeros(3)
     for s in range(3):
         nvp3[s] = xi[0, s]
-    n_sec = sos.shape[0]
-    x = np.zeros((3, n))
-    xn = np.zeros(n)
-    buf = np.zeros((3, 3, delay))
+    ring = np.zeros((3, delay, 3))  # the delayed P, I and D commands
     cz = np.zeros((3, 3, 2))  # channel NMS filter states (direct form II transposed)
     dz = np.zeros((3, 6, n_sec, 2))  # differentiator states
     dprev = np.zeros((3, 6))
     sig = np.zeros(6)
     der = np.zeros(6)
-    q = np.zeros((3, N_QUANTITIES))
-    n_q = N_QUANTITIES if rates else N_RAW
-    inv_dt = 1.0 / dt
-    n_ex = examples.shape[2]
-    for step in range(n_steps):
-        slot = step % delay
-        analysed = step >= n_transient
+    qv = np.zeros(N_QUANTITIES)
+    # the chunk's quantities of the three paths, for the Gram sums (zero: inactive)
+    qbuf = np.zeros((n_q if covariances else 0, 3, CHUNK))
+    for c0 in range(0, n_steps, CHUNK):
+        c1 = min(c0 + CHUNK, n_steps)
         for s in range(3):
             if not active[s]:
                 continue
+            is_n1 = s == 0
+            is_n3 = s == 2
+            oa = ou_a[s]
+            oc = ou_c[s]
+            g0, g1, g2, g3, g4, g5 = gn[s, 0], gn[s, 1], gn[s, 2], gn[s, 3], gn[s, 4], gn[s, 5]
+            x0, x1, x2, x3, x4, x5 = xs[s, 0], xs[s, 1], xs[s, 2], xs[s, 3], xs[s, 4], xs[s, 5]
             nvp = nvp3[s]
-            nv = ou_a[s] * nvp + ou_c[s] * xi[step + 1, s]
-            nvp3[s] = nv
-            n1 = nv if s == 0 else 0.0
-            n1p = nvp if s == 0 else 0.0
-            n3 = nv if s == 2 else 0.0
-            theta = x[s, X_THETA]
-            omega = x[s, X_OMEGA]
-            e = theta + n1
-            dp = buf[s, 0, slot]
-            di = buf[s, 1, slot]
-            dd = buf[s, 2, slot]
-            buf[s, 0, slot] = kp * e
-            buf[s, 1, slot] = ki * x[s, X_Z]
-            if filtered:
-                buf[s, 2, slot] = kd * dn * (e - x[s, X_F])
-            else:
-                buf[s, 2, slot] = kd * (omega + (n1 - n1p) * inv_dt)
-            torque = x[s, X_Y] + kk * theta + bb * omega + n3
-            u = dp + di + dd
-            for i in range(n):
-                acc_i = gam_u[i] * u + gam_n[s, i] * nv
-                for j in range(n):
-                    acc_i += phi[i, j] * x[s, j]
-                xn[i] = acc_i
-            # channel outputs: the NMS filter on each delayed command
-            sig[S_THETA] = theta
-            sig[S_OMEGA] = omega
-            sig[S_TORQUE] = torque
-            for c in range(3):
-                cin = dp if c == 0 else (di if c == 1 else dd)
-                cout = nms_b[0] * cin + cz[s, c, 0]
-                cz[s, c, 0] = nms_b[1] * cin - nms_a[1] * cout + cz[s, c, 1]
-                cz[s, c, 1] = nms_b[2] * cin - nms_a[2] * cout
-                sig[S_KP + c] = cout
-            if analysed and not rates:
-                q[s, Q_COP] = torque / mg
-                q[s, Q_COM] = h * theta
-            # the differentiator on the six signals
-            for g in range(6 if rates else 0):
-                v = sig[g]
-                for sec in range(n_sec):
-                    out = sos[sec, 0] * v + dz[s, g, sec, 0]
-                    dz[s, g, sec, 0] = sos[sec, 1] * v - sos[sec, 4] * out + dz[s, g, sec, 1]
-                    dz[s, g, sec, 1] = sos[sec, 2] * v - sos[sec, 5] * out
-                    v = out
-                der[g] = (v - dprev[s, g]) * inv_dt
-                dprev[s, g] = v
-            if analysed and rates:
-                q[s, Q_COP] = torque / mg
-                q[s, Q_COM] = h * theta
-                q[s, Q_COP_VEL] = der[S_TORQUE] / mg
-                q[s, Q_COM_VEL] = h * der[S_THETA]
-                q[s, Q_COM_ACC] = h * der[S_OMEGA]  # D(COM velocity h omega)
-                # D(h theta''), Eq. A.1
-                q[s, Q_COM_JERK] = h * (mgh * der[S_THETA] - der[S_TORQUE]) / inertia
-                q[s, Q_TORQUE_DERIV] = der[S_TORQUE]
-                q[s, Q_KP_TERM] = der[S_KP]
-                q[s, Q_KI_TERM] = der[S_KI]
-                q[s, Q_KD_TERM] = der[S_KD]
-                q[s, Q_K_TERM] = kk * der[S_THETA]
-                q[s, Q_B_TERM] = bb * der[S_OMEGA]
-            for i in range(n):
-                x[s, i] = xn[i]
-        if analysed:
+            slot = c0 % delay
+            # the next example sample, and the analysed step (from 0) it is kept at
+            first = c0 - n_transient
+            ex_i = 0 if first <= 0 else (first + ex_stride - 1) // ex_stride
+            ex_at = n_transient + ex_i * ex_stride
+            for step in range(c0, c1):
+                nv = oa * nvp + oc * xi[step + 1, s]
+                n1 = nv if is_n1 else 0.0
+                n1p = nvp if is_n1 else 0.0
+                n3 = nv if is_n3 else 0.0
+                nvp = nv
+                theta = x0
+                omega = x1
+                e = theta + n1
+                dp = ring[s, slot, 0]
+                di = ring[s, slot, 1]
+                dd = ring[s, slot, 2]
+                ring[s, slot, 0] = kp * e
+                ring[s, slot, 1] = ki * x2
+                if filtered:
+                    ring[s, slot, 2] = kdn * (e - x5)
+                else:
+                    ring[s, slot, 2] = kd * (omega + (n1 - n1p) * inv_dt)
+                slot += 1
+                if slot == delay:
+                    slot = 0
+                torque = x3 + kk * theta + bb * omega + n3
+                u = dp + di + dd
+                # x <- Phi x + Gamma [u, n]: each row summed in the order of the columns
+                y0 = gu0 * u + g0 * nv + p00 * x0 + p01 * x1 + p02 * x2 + p03 * x3 + p04 * x4
+                y1 = gu1 * u + g1 * nv + p10 * x0 + p11 * x1 + p12 * x2 + p13 * x3 + p14 * x4
+                y2 = gu2 * u + g2 * nv + p20 * x0 + p21 * x1 + p22 * x2 + p23 * x3 + p24 * x4
+                y3 = gu3 * u + g3 * nv + p30 * x0 + p31 * x1 + p32 * x2 + p33 * x3 + p34 * x4
+                y4 = gu4 * u + g4 * nv + p40 * x0 + p41 * x1 + p42 * x2 + p43 * x3 + p44 * x4
+                if six:
+                    y0 += p05 * x5
+                    y1 += p15 * x5
+                    y2 += p25 * x5
+                    y3 += p35 * x5
+                    y4 += p45 * x5
+                    x5 = (
+                        gu5 * u + g5 * nv + p50 * x0 + p51 * x1 + p52 * x2 + p53 * x3
+                        + p54 * x4 + p55 * x5
+                    )  # fmt: skip
+                x0, x1, x2, x3, x4 = y0, y1, y2, y3, y4
+                analysed = step >= n_transient
+                if rates:
+                    # channel outputs: the NMS filter on each delayed command
+                    sig[S_THETA] = theta
+                    sig[S_OMEGA] = omega
+                    sig[S_TORQUE] = torque
+                    for c in range(3):
+                        cin = dp if c == 0 else (di if c == 1 else dd)
+                        cout = nb0 * cin + cz[s, c, 0]
+                        cz[s, c, 0] = nb1 * cin - na1 * cout + cz[s, c, 1]
+                        cz[s, c, 1] = nb2 * cin - na2 * cout
+                        sig[S_KP + c] = cout
+                    # the differentiator on the six signals
+                    for g in range(6):
+                        v = sig[g]
+                        for sec in range(n_sec):
+                            out = sos[sec, 0] * v + dz[s, g, sec, 0]
+                            dz[s, g, sec, 0] = (
+                                sos[sec, 1] * v - sos[sec, 4] * out + dz[s, g, sec, 1]
+                            )
+                            dz[s, g, sec, 1] = sos[sec, 2] * v - sos[sec, 5] * out
+                            v = out
+                        der[g] = (v - dprev[s, g]) * inv_dt
+                        dprev[s, g] = v
+                if not analysed:
+                    continue
+                qv[Q_COP] = torque / mg
+                qv[Q_COM] = h * theta
+                if rates:
+                    qv[Q_COP_VEL] = der[S_TORQUE] / mg
+                    qv[Q_COM_VEL] = h * der[S_THETA]
+                    qv[Q_COM_ACC] = h * der[S_OMEGA]  # D(COM velocity h omega)
+                    # D(h theta''), Eq. A.1
+                    qv[Q_COM_JERK] = h * (mgh * der[S_THETA] - der[S_TORQUE]) / inertia
+                    qv[Q_TORQUE_DERIV] = der[S_TORQUE]
+                    qv[Q_KP_TERM] = der[S_KP]
+                    qv[Q_KI_TERM] = der[S_KI]
+                    qv[Q_KD_TERM] = der[S_KD]
+                    qv[Q_K_TERM] = kk * der[S_THETA]
+                    qv[Q_B_TERM] = bb * der[S_OMEGA]
+                if covariances:
+                    k = step - c0
+                    for qi in range(n_q):
+                        qbuf[qi, s, k] = qv[qi]
+                if step == ex_at and ex_i < n_ex:
+                    for qi in range(n_q):
+                        row = ex_rows[qi]
+                        if row >= 0:
+                            examples[row, s, ex_i] = qv[qi]
+                    ex_i += 1
+                    ex_at += ex_stride
+            xs[s, 0], xs[s, 1], xs[s, 2], xs[s, 3], xs[s, 4], xs[s, 5] = x0, x1, x2, x3, x4, x5
+            nvp3[s] = nvp
+        if covariances and c1 > n_transient:
+            # the Gram sums over the chunk's analysed steps, in the order of the steps
+            # (each sum held in a scalar over the chunk: the same additions)
+            k0 = max(c0, n_transient) - c0
             for qi in range(n_q):
-                q0 = q[0, qi]
-                q1 = q[1, qi]
-                q2 = q[2, qi]
-                sums[qi, 0] += q0
-                sums[qi, 1] += q1
-                sums[qi, 2] += q2
-                gram[qi, 0, 0] += q0 * q0
-                gram[qi, 0, 1] += q0 * q1
-                gram[qi, 0, 2] += q0 * q2
-                gram[qi, 1, 1] += q1 * q1
-                gram[qi, 1, 2] += q1 * q2
-                gram[qi, 2, 2] += q2 * q2
-            idx = step - n_transient
-            if idx % ex_stride == 0 and idx // ex_stride < n_ex:
-                for qi in range(n_q):
-                    for s in range(3):
-                        examples[qi, s, idx // ex_stride] = q[s, qi]
+                s0, s1, s2 = sums[qi, 0], sums[qi, 1], sums[qi, 2]
+                g00, g01, g02 = gram[qi, 0, 0], gram[qi, 0, 1], gram[qi, 0, 2]
+                g11, g12, g22 = gram[qi, 1, 1], gram[qi, 1, 2], gram[qi, 2, 2]
+                for k in range(k0, c1 - c0):
+                    q0 = qbuf[qi, 0, k]
+                    q1 = qbuf[qi, 1, k]
+                    q2 = qbuf[qi, 2, k]
+                    s0 += q0
+                    s1 += q1
+                    s2 += q2
+                    g00 += q0 * q0
+                    g01 += q0 * q1
+                    g02 += q0 * q2
+                    g11 += q1 * q1
+                    g12 += q1 * q2
+                    g22 += q2 * q2
+                sums[qi, 0], sums[qi, 1], sums[qi, 2] = s0, s1, s2
+                gram[qi, 0, 0], gram[qi, 0, 1], gram[qi, 0, 2] = g00, g01, g02
+                gram[qi, 1, 1], gram[qi, 1, 2], gram[qi, 2, 2] = g11, g12, g22

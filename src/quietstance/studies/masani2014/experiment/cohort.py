@@ -26,7 +26,7 @@ from ....models.body import STANDARD_GRAVITY, anthropometry
 from ....models.pendulum_loop import LoopGains
 from ....rng import make_rng
 from ....screening import frequency_grid, screen
-from ....simulation import QUANTITIES, SOURCES, BatchSystems, lab_record, simulate_batch
+from ....simulation import SOURCES, BatchSystems, lab_record, simulate_batch
 from ....simulation.lab import sampling_stride
 
 __all__ = ["DEFAULT_BOUNDS", "draw_cohort", "passive_damping", "record_subject"]
@@ -389,17 +389,19 @@ def record_subject(
         transient=transient,
         differentiator=None,  # the raw signals differentiate nothing: COP and COM only
         rates=False,
+        covariances=False,  # a recording needs the series only
         example_systems=list(range(n)),
         example_window=duration,
         example_stride=1,
+        example_quantities=("cop", "com"),
         # a source of zero amplitude (the identification's white design) is not simulated
         sources=[float(subject[f"sd_{s}"]) != 0.0 for s in SOURCES],
     )
     sd = np.array([subject[f"sd_{s}"] for s in SOURCES])
-    q_com, q_cop = list(QUANTITIES).index("com"), list(QUANTITIES).index("cop")
+    q_cop, q_com = 0, 1  # the rows of example_quantities
     trials = []
     for trial in range(n):
-        series = result.examples[trial]  # (Q, 3, samples)
+        series = result.examples[trial]  # (2, 3, samples)
         theta = sd @ series[q_com] / subject["true_h"]
         torque = sd @ series[q_cop] * subject["true_m"] * g
         if stride > 1 or lowpass is not None:
