@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 import pytest
-from scipy.signal import lfilter
+from scipy.signal import butter, lfilter, sosfilt, sosfiltfilt
 
 from quietstance.models.pendulum_loop import LoopGains, closed_loop_noise_responses
 from quietstance.posturography import Differentiator
@@ -15,6 +15,7 @@ from quietstance.simulation import (
     QUANTITIES,
     SOURCES,
     BatchSystems,
+    lab_record,
     mix_rms,
     noise_settings,
     ou_from_innovations,
@@ -23,6 +24,7 @@ from quietstance.simulation import (
     simulate_batch,
     simulation_plan,
 )
+from quietstance.simulation.kernel import CHUNK, discretised_loop
 
 CONFIGS = [  # accepted configurations of the Appendix 2 grid
     {
@@ -273,6 +275,182 @@ def test_without_rates_cop_and_com_are_the_same_bits_and_the_rest_is_nan():
         simulate_batch(systems, taus, differentiator=None, **kwargs)
     with pytest.raises(ValueError, match="rates must be True or False"):
         simulate_batch(systems, taus, differentiator=None, rates="False", **kwargs)
+
+
+def _reference_cop_com(cfg, xi, *, dt, delay, n_transient, stride, n_ex):
+    """COP and COM of the three unit paths, step by step in plain Python floats.
+
+    The kernel's recursion written out directly: one path after another over every
+    step, x <- Phi x + Gamma [u, n] with the delayed command u = (P + I) + D of ``delay``
+    steps before, for noise values given as they are (no OU recursion).
+    """
+    mgh = cfg["m"] * 9.81 * cfg["h"]
+    phi, gam = discretised_loop(
+        *(np.full(1, v) for v in (cfg["inv_omega_n"], mgh, cfg["k"], 5.0, cfg["inertia"])),
+        None,
+        dt,
+    )
+    phi, gam = phi[0].tolist(), gam[0].tolist()
+    out = np.zeros((2, 3, n_ex))
+    for s in range(3):
+        x, ring, prev = [0.0] * 5, [0.0] * delay, xi[0, s]
+        for step in range(xi.shape[0] - 1):
+            nv = xi[step + 1, s]
+            n1, n1p, n3 = (nv, prev, 0.0) if s == 0 else (0.0, 0.0, nv if s == 2 else 0.0)
+            prev = nv
+            theta, omega = x[0], x[1]
+            e = theta + n1
+            u = ring[step % delay]
+            ring[step % delay] = (
+                cfg["kp"] * e + cfg["ki"] * x[2] + cfg["kd"] * (omega + (n1 - n1p) * (1.0 / dt))
+            )
+            torque = x[3] + cfg["k"] * theta + 5.0 * omega + n3
+            new = []
+            for i in range(5):
+                acc = gam[i][0] * u + gam[i][1 + s] * nv
+                for j in range(5):
+                    acc += phi[i][j] * x[j]
+                new.append(acc)
+            x = new
+            idx = step - n_transient
+            if idx >= 0 and idx % stride == 0 and idx // stride < n_ex:
+                out[0, s, idx // stride] = torque / (cfg["m"] * 9.81)
+                out[1, s, idx // stride] = cfg["h"] * theta
+    return out
+
+
+def test_the_kernel_is_its_recursion_step_by_step_across_its_chunks():
+    """The kernel runs each path over chunks of steps with its state in registers: its
+    series are those of the plain step-by-step recursion, bit for bit, over several
+    chunks with the transient and the kept samples off the chunk boundaries; its
+    covariances are those of the series (summed in another order, so to rounding)."""
+    dt, delay, n_transient, stride = 0.001, 80, CHUNK // 2 + 3, 3
+    n_steps = 2 * CHUNK + 357
+    xi = make_rng(4, "chunks").standard_normal((n_steps + 1, 3))
+    n_ex = (n_steps - n_transient) // stride - 5  # not to the end
+    kwargs = dict(
+        noise_values=[xi],
+        dt=dt,
+        duration=(n_steps - n_transient) * dt,
+        transient=n_transient * dt,
+        example_systems=[0],
+        example_window=n_ex * stride * dt,
+        example_stride=stride,
+    )
+    expected = _reference_cop_com(
+        CONFIGS[0], xi, dt=dt, delay=delay, n_transient=n_transient, stride=stride, n_ex=n_ex
+    )
+    for rates in (False, True):
+        run = simulate_batch(
+            _systems(CONFIGS[:1]),
+            differentiator=Differentiator() if rates else None,
+            rates=rates,
+            **kwargs,
+        )
+        np.testing.assert_array_equal(run.examples[0][:2], expected)
+    whole = dict(example_stride=1, example_window=(n_steps - n_transient) * dt)
+    every = simulate_batch(
+        _systems(CONFIGS[:1]), differentiator=None, rates=False, **(kwargs | whole)
+    )
+    for q in (0, 1):
+        series = every.examples[0][q]
+        np.testing.assert_allclose(every.cov[0, q], np.cov(series, bias=True), rtol=1e-9)
+
+
+def test_a_recording_skips_the_covariances_and_keeps_only_its_series_bit_for_bit():
+    """covariances=False and example_quantities change no value of the series kept."""
+    kwargs = dict(
+        keys=[(5, 0), (5, 1)],
+        stream="masani2014_sim",
+        seed=3,
+        dt=0.001,
+        duration=4.0,
+        transient=1.0,
+        example_systems=[1],
+        example_window=4.0,
+    )
+    systems, taus = _systems(CONFIGS[1:], derivative_n=40.0), np.tile(TAUS, (2, 1))
+    full = simulate_batch(systems, taus, differentiator=Differentiator(), **kwargs)
+    raw = simulate_batch(
+        systems,
+        taus,
+        differentiator=None,
+        rates=False,
+        covariances=False,
+        example_quantities=["com", "cop"],
+        **kwargs,
+    )
+    assert raw.cov is None and list(raw.examples) == [1]
+    assert raw.examples[1].shape == (2, 3, 4000)
+    names = list(QUANTITIES)
+    np.testing.assert_array_equal(raw.examples[1][0], full.examples[1][names.index("com")])
+    np.testing.assert_array_equal(raw.examples[1][1], full.examples[1][names.index("cop")])
+    rates = simulate_batch(
+        systems,
+        taus,
+        differentiator=None,
+        rates=False,
+        example_quantities=["cop_vel", "com"],
+        **kwargs,
+    )
+    assert np.isnan(rates.examples[1][0]).all()  # a rate not simulated is NaN, not 0
+    np.testing.assert_array_equal(rates.examples[1][1], full.examples[1][names.index("com")])
+    np.testing.assert_array_equal(rates.cov[:, :2], full.cov[:, :2])
+    assert np.isnan(rates.cov[:, 2:]).all()
+
+
+@pytest.mark.bad_input(
+    "library",
+    "`simulate_batch`'s `example_quantities` as a bare string (`'cop'`), with an unknown, "
+    "repeated or no name, or a `covariances` that is not a bool",
+    "`ValueError` naming it: `example_quantities must name distinct quantities among […]`, "
+    "`covariances must be True or False`",
+)
+@pytest.mark.parametrize(
+    ("given", "message"),
+    [
+        (dict(example_quantities="cop"), "example_quantities must be a sequence"),
+        (dict(example_quantities=["cop", "lean"]), "example_quantities must name distinct"),
+        (dict(example_quantities=["cop", "cop"]), "example_quantities must name distinct"),
+        (dict(example_quantities=[]), "example_quantities must name distinct"),
+        (dict(covariances="no"), "covariances must be True or False"),
+    ],
+    ids=["bare-string", "unknown", "repeated", "empty", "covariances"],
+)
+def test_bad_example_quantities_and_covariances_are_refused(given, message):
+    with pytest.raises(ValueError, match=message):
+        simulate_batch(
+            _systems(CONFIGS[:1]),
+            TAUS[None],
+            keys=[(1,)],
+            dt=0.001,
+            duration=0.5,
+            transient=0.0,
+            differentiator=Differentiator(),
+            **given,
+        )
+
+
+def test_the_lab_filter_is_scipys_sosfiltfilt_and_sosfilt_bit_for_bit():
+    """lab_record's compiled filter against SciPy's, the peer library: every order,
+    rate, stride and shape gives SciPy's filtered values at every stride-th step."""
+    rng = make_rng(6, "lab")
+    for case in range(24):
+        dt = (0.001, 0.0005, 0.002)[case % 3]
+        stride = int(rng.integers(1, 12))
+        fs, order = 1.0 / (dt * stride), int(rng.integers(1, 7))
+        cutoff = fs / 2 * rng.uniform(0.05, 0.95)
+        n = int(rng.integers(60, 3000))
+        shape = ((n,), (3, n), (2, 3, n))[case % 3]
+        x = np.cumsum(rng.standard_normal(shape), axis=-1) * 10.0 ** rng.uniform(-6, 3)
+        sos = butter(order, cutoff, fs=1.0 / dt, output="sos")
+        for zero_phase in (True, False):
+            if zero_phase and n <= 3 * (2 * len(sos) + 1):
+                continue
+            ours = lab_record(x, dt, fs, cutoff_hz=cutoff, order=order, zero_phase=zero_phase)
+            theirs = (sosfiltfilt if zero_phase else sosfilt)(sos, x, axis=-1)[..., ::stride]
+            assert ours.shape == theirs.shape
+            np.testing.assert_array_equal(ours, theirs)
 
 
 def test_kernel_noise_is_a_stationary_unit_ou_process():

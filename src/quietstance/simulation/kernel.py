@@ -369,7 +369,7 @@ def run_system(system, noise, settings, acc):  # pragma: no cover
     nvp3 = np.zeros(3)
     for s in range(3):
         nvp3[s] = xi[0, s]
-    ring = np.zeros((3, delay, 3))  # the delayed P, I and D commands
+    ring = np.zeros((3, delay, 3 if rates else 1))  # the delayed P, I and D commands
     cz = np.zeros((3, 3, 2))  # channel NMS filter states (direct form II transposed)
     dz = np.zeros((3, 6, n_sec, 2))  # differentiator states
     dprev = np.zeros((3, 6))
@@ -404,20 +404,28 @@ def run_system(system, noise, settings, acc):  # pragma: no cover
                 theta = x0
                 omega = x1
                 e = theta + n1
-                dp = ring[s, slot, 0]
-                di = ring[s, slot, 1]
-                dd = ring[s, slot, 2]
-                ring[s, slot, 0] = kp * e
-                ring[s, slot, 1] = ki * x2
+                cp = kp * e
+                ci = ki * x2
                 if filtered:
-                    ring[s, slot, 2] = kdn * (e - x5)
+                    cd = kdn * (e - x5)
                 else:
-                    ring[s, slot, 2] = kd * (omega + (n1 - n1p) * inv_dt)
+                    cd = kd * (omega + (n1 - n1p) * inv_dt)
+                if rates:  # each channel's delayed command, for its own output
+                    dp = ring[s, slot, 0]
+                    di = ring[s, slot, 1]
+                    dd = ring[s, slot, 2]
+                    ring[s, slot, 0] = cp
+                    ring[s, slot, 1] = ci
+                    ring[s, slot, 2] = cd
+                    u = dp + di + dd
+                else:  # only their sum, (P + I) + D as above
+                    dp = di = dd = 0.0
+                    u = ring[s, slot, 0]
+                    ring[s, slot, 0] = cp + ci + cd
                 slot += 1
                 if slot == delay:
                     slot = 0
                 torque = x3 + kk * theta + bb * omega + n3
-                u = dp + di + dd
                 # x <- Phi x + Gamma [u, n]: each row summed in the order of the columns
                 y0 = gu0 * u + g0 * nv + p00 * x0 + p01 * x1 + p02 * x2 + p03 * x3 + p04 * x4
                 y1 = gu1 * u + g1 * nv + p10 * x0 + p11 * x1 + p12 * x2 + p13 * x3 + p14 * x4
