@@ -369,7 +369,8 @@ def run_system(system, noise, settings, acc):  # pragma: no cover
     nvp3 = np.zeros(3)
     for s in range(3):
         nvp3[s] = xi[0, s]
-    ring = np.zeros((3, delay, 3 if rates else 1))  # the delayed P, I and D commands
+    # the delayed P, I and D commands (without rates only their sum)
+    ring = np.zeros((3, delay, 3 if rates else 1))
     cz = np.zeros((3, 3, 2))  # channel NMS filter states (direct form II transposed)
     dz = np.zeros((3, 6, n_sec, 2))  # differentiator states
     dprev = np.zeros((3, 6))
@@ -391,7 +392,7 @@ def run_system(system, noise, settings, acc):  # pragma: no cover
             x0, x1, x2, x3, x4, x5 = xs[s, 0], xs[s, 1], xs[s, 2], xs[s, 3], xs[s, 4], xs[s, 5]
             nvp = nvp3[s]
             slot = c0 % delay
-            # the next example sample, and the analysed step (from 0) it is kept at
+            # the next example sample, and the step that gives it
             first = c0 - n_transient
             ex_i = 0 if first <= 0 else (first + ex_stride - 1) // ex_stride
             ex_at = n_transient + ex_i * ex_stride
