@@ -65,6 +65,31 @@ def test_responses_match_an_exact_delay_freqresp(f):
     np.testing.assert_allclose(got, expect, rtol=1e-9)
 
 
+@pytest.mark.parametrize(
+    "recording",
+    [dict(), dict(lowpass=(10.0, 4, 2), filter_rate=1 / H),
+     dict(lowpass=(10.0, 4, 2), filter_rate=FS, channel="torque")],
+    ids=["unfiltered lean", "filtered lean", "torque filtered after sampling"],
+)  # fmt: skip
+def test_closed_form_gradient_matches_central_differences(recording):
+    """SpectrumModel's derivatives of S by every parameter (the SDs by their logarithm)."""
+    f = np.geomspace(0.003, 20.0, 200)
+    kw = dict(dict(lowpass=None, filter_rate=None), **recording)
+    model = SpectrumModel(f, FS, MGH, AVERAGE["inertia"], np.array([100.0, 100.0, 0.25]),
+                          n_alias=3, derivative_n=40.0, **kw)  # fmt: skip
+    p = dict(COLOURED, sd_sensor=0.05 if kw.get("channel") else 2e-5)
+    s, ds = model.spectrum_and_gradient(p, PARAMETERS)
+    for i, name in enumerate(PARAMETERS):
+        h = 1e-6 if name.startswith("sd") else 1e-6 * max(p[name], 0.01)
+        up, down = dict(p), dict(p)
+        if name.startswith("sd"):
+            up[name], down[name] = p[name] * np.exp(h), p[name] * np.exp(-h)
+        else:
+            up[name], down[name] = p[name] + h, p[name] - h
+        numeric = (model.spectrum(up) - model.spectrum(down)) / (2 * h)
+        assert np.max(np.abs(numeric - ds[i]) / s) < 1e-6, name
+
+
 def test_aliasing_truncation_is_small():
     f = np.linspace(1.0, 50.0, 50)
     kw = dict(noise_taus=[0.0, 0.0, 0.0])

@@ -25,7 +25,9 @@ and its expected (Fisher) information is, per ordinate (one-sided, so the "1/2 s
 
     F_ij = sum_trials sum_j d log S(f_j)/d theta_i  d log S(f_j)/d theta_j
 
-with the derivatives of log S by central differences of the model (never of the data):
+with the derivatives of log S in closed form (of the model, never of the data:
+:meth:`.SpectrumModel.spectrum_and_gradient`); the likelihood's gradient,
+sum_j (1 - I_j / S_D(f_j)) d log S(f_j) / d theta, uses the same derivatives:
 the same F at a design's frequencies gives its Cramer-Rao bound without data
 (:func:`.whittle_bound.whittle_crlb`). The fit divides the information by the taper's
 variance inflation n sum w^4 / (sum w^2)^2 (1.12 at 0.2). For speed the fit pools the
@@ -64,7 +66,13 @@ from .whittle_bound import (
     _Problem,
     _setup,
 )
-from .whittle_spectrum import LOG_PARAMETERS, PARAMETERS, SpectrumModel, check_parameters
+from .whittle_spectrum import (
+    LOG_PARAMETERS,
+    PARAMETERS,
+    SpectrumModel,
+    check_parameters,
+    whittle_score,
+)
 
 __all__ = ["DEFAULT_BOUNDS", "DEFAULT_START", "TORQUE_SENSOR", "WhittleFit", "fit_whittle"]
 
@@ -90,7 +98,12 @@ _SCALE = dict(k=100.0, b=10.0, kp=100.0, ki=100.0, kd=10.0, tau=0.01, inv_omega_
 _OPTIONS = {"ftol": 1e-13, "gtol": 1e-6, "maxiter": 2000}
 """L-BFGS-B's tolerances: -l is of order the ordinates' count (10^5), and its ridges (the
 K-Kp and B-Kd splits) are flat: the default relative ftol (2e-9, 10^-3 in -l) stops
-there before the optimum, start-dependent by several SEs."""
+there before the optimum, start-dependent by several SEs. Even at 1e-13 it may stop
+short on them (by up to 0.1 SE, or on a plateau hundreds below the optimum): each start
+ends with Fisher scoring (:func:`_polish`)."""
+
+_POLISH_TOL = 1e-6
+"""The Fisher scoring's stop: predicted decrease of -l (a step of 1.4e-3 SEs)."""
 
 _Z = 1.959963984540054  # the normal's 97.5 % quantile
 
@@ -221,8 +234,11 @@ def fit_whittle(
     (:func:`scipy.optimize.minimize`) on the free parameters, the SDs as logarithms,
     from ``n_starts`` starts: ``start`` first, then draws uniform within ``bounds`` (the
     SDs log-uniform), seeded. At each start the noise SDs are rescaled together to the
-    data's power. SEs and intervals come from the Whittle information at the best
-    estimate (:class:`WhittleBound`).
+    data's power; each start's end is refined by Fisher scoring (Newton steps with the
+    expected information, within the bounds), which L-BFGS-B's stop on the loop's flat
+    ridges needs. The likelihood's gradient and information are in closed form
+    (:meth:`~.whittle_spectrum.SpectrumModel.spectrum_and_gradient`). SEs and intervals
+    come from the Whittle information at the best estimate (:class:`WhittleBound`).
 
     Parameters
     ----------
@@ -334,21 +350,23 @@ def fit_whittle(
     total = counts.sum()
 
     sc = np.array([1.0 if problem.log[i] else _SCALE[n] for i, n in enumerate(free)])
-    steps = 1e-6 * sc
 
     def nll(z: FloatArray) -> tuple[float, FloatArray]:
         """-l and its gradient, sum_b (c_b - I_b / S_D) d log S / dz, in scaled z = x / sc."""
-        x = z * sc
-        s = model.spectrum(problem.full(x))
-        if not np.all(np.isfinite(s)) or np.any(s <= 0):
-            return 1e30, np.zeros_like(z)
-        weight = counts - power / (s * diff)
-        grad = np.empty(z.size)
-        for i in range(z.size):
-            xh = x.copy()
-            xh[i] += steps[i]
-            grad[i] = weight @ np.log(model.spectrum(problem.full(xh)) / s) / steps[i]
-        return float(np.sum(counts * np.log(s * diff) + power / (s * diff))), grad * sc
+        value, grad, _ = scored(z * sc)
+        return value, grad * sc
+
+    base = np.array([problem.values[n] for n in PARAMETERS])
+    which = np.array([PARAMETERS.index(n) for n in free], dtype=np.int64)
+    logs = which[problem.log]
+
+    def scored(x: FloatArray, info: bool = False):
+        """-l, its gradient and (with ``info``) its expected Hessian F, at x."""
+        theta = base.copy()
+        theta[which] = x
+        theta[logs] = np.exp(theta[logs])
+        s, ds = model.evaluate(theta, which)
+        return whittle_score(s, ds, counts, power, diff, info)
 
     zlo = problem.vector({n: lim[n][0] for n in free})
     zhi = problem.vector({n: lim[n][1] for n in free})
@@ -359,7 +377,7 @@ def fit_whittle(
         x0 = _rescaled(model, problem, x0, level, fixed_values, zlo, zhi)
         res = minimize(nll, x0 / sc, jac=True, method="L-BFGS-B", options=_OPTIONS,
                        bounds=list(zip(zlo / sc, zhi / sc, strict=True)))  # fmt: skip
-        res.x = res.x * sc
+        res.x, res.fun = _polish(scored, res.x * sc, res.fun, zlo, zhi)
         runs.append((res, x0))
     best, _ = min(runs, key=lambda r: r[0].fun)
     values = problem.full(best.x)
@@ -382,6 +400,57 @@ def fit_whittle(
     return WhittleFit(dict(bnd.values), bnd, ci, -float(best.fun), starts,
                       bool(best.success), tuple(n for n, e in zip(free, edge, strict=True)
                                                 if e))  # fmt: skip
+
+
+def _polish(scored, x, value, lo, hi, tol=_POLISH_TOL, max_iter=50):
+    """Fisher scoring from L-BFGS-B's end x: Newton steps with the expected Hessian F.
+
+    L-BFGS-B stops on the loop's flat ridges (K against Kp, B against Kd), where -l
+    changes little per step; F, the Whittle likelihood's curvature in expectation,
+    steps along them. Each step solves F d = -grad on the parameters not held at a
+    bound (those at a bound whose gradient points out), goes at most to the first bound
+    it meets (which is then held), halves until -l decreases (Armijo), and the scoring
+    stops when the predicted decrease grad' d / 2 is below ``tol`` (in -l: a step of
+    sqrt(2 tol) SEs).
+    """
+    value, grad, info = scored(x, True)
+    for _ in range(max_iter):
+        held = ((x <= lo) & (grad > 0)) | ((x >= hi) & (grad < 0))
+        while True:
+            move = ~held
+            if not move.any():
+                return x, value
+            scale = np.sqrt(np.diag(info)[move])
+            if np.any(scale == 0):
+                return x, value
+            sub = info[np.ix_(move, move)] / np.outer(scale, scale)
+            step = np.zeros_like(x)
+            step[move] = -np.linalg.lstsq(sub, grad[move] / scale, rcond=1e-12)[0] / scale
+            room = np.where(step > 0, hi - x, np.where(step < 0, lo - x, np.inf))
+            with np.errstate(divide="ignore", invalid="ignore"):
+                reach = np.where(step != 0, room / step, np.inf)
+            blocked = move & (reach <= 0)
+            if not blocked.any():
+                break
+            held |= blocked
+        predicted = -float(grad @ step)
+        if predicted / 2 < tol:
+            break
+        first = int(np.argmin(reach))
+        alpha = min(1.0, float(reach[first]))
+        for _ in range(40):
+            trial = np.clip(x + alpha * step, lo, hi)
+            if alpha == reach[first]:
+                trial[first] = hi[first] if step[first] > 0 else lo[first]
+            new = scored(trial)[0]
+            if new <= value - 1e-4 * alpha * predicted:
+                break
+            alpha /= 2
+        else:
+            break
+        x = trial
+        value, grad, info = scored(x, True)
+    return x, value
 
 
 def _rescaled(model, problem, x0, level, fixed_values, zlo, zhi) -> FloatArray:

@@ -15,7 +15,6 @@ from numpy.typing import NDArray
 
 from .._checks import array, bounds, integer, names, real
 from .whittle_spectrum import (
-    GAIN_NAMES,
     LOG_PARAMETERS,
     PARAMETERS,
     SpectrumModel,
@@ -102,20 +101,9 @@ class _Problem:
 
 
 def _information(model: SpectrumModel, problem: _Problem, x: FloatArray, counts: FloatArray):
-    """Fisher information sum_f c_f dlogS dlogS^T by central differences of the model."""
-    grads = []
-    for i, name in enumerate(problem.free):
-        step = (
-            1e-4 if problem.log[i] else 1e-4 * max(abs(x[i]), 1.0 if name in GAIN_NAMES else 0.01)
-        )
-        hi, lo = x.copy(), x.copy()
-        hi[i] += step
-        lo[i] -= step
-        if not problem.log[i] and lo[i] < 0:  # gains >= 0: one-sided at 0
-            lo[i] = x[i]
-        grads.append((np.log(model.spectrum(problem.full(hi))) - np.log(
-            model.spectrum(problem.full(lo)))) / (hi[i] - lo[i]))  # fmt: skip
-    g = np.array(grads)
+    """Fisher information sum_f c_f dlogS dlogS^T, the derivatives in closed form."""
+    s, ds = model.spectrum_and_gradient(problem.full(x), problem.free)
+    g = ds / s
     return (g * counts) @ g.T
 
 

@@ -56,6 +56,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
+from numba import njit
 from numpy.typing import ArrayLike, NDArray
 from scipy.signal import butter, sosfreqz
 
@@ -221,6 +222,11 @@ class SpectrumModel:
         self.noise_shape = np.array(shapes) * self.weight  # (3, n) per unit SD^2
         if self.channel == "torque":  # T = (m g h - I s^2) theta
             self.noise_shape *= np.abs(mgh - inertia * self.s**2) ** 2
+        s = self.s
+        self.plant = inertia * s * s - mgh  # Delta without K + B s and the neural path
+        self.inv_s = 1.0 / s
+        self.dterm = s if np.isinf(derivative_n) else derivative_n * s / (s + derivative_n)
+        self.fold = np.tile(np.arange(self.shape[1]), self.shape[0])  # point -> frequency
 
     def responses(self, p: Mapping[str, float]) -> FloatArray:
         """|H_theta_ni|^2 of the three noises at ``self.s``, shape (3, n).
@@ -234,22 +240,151 @@ class SpectrumModel:
             |H3|^2 = 1 / |Delta|^2
         """
         s = self.s
-        wn = 1.0 / p["inv_omega_n"]
-        nms2 = wn**4 / np.abs(s + wn) ** 4
-        d = s if np.isinf(self.derivative_n) else self.derivative_n * s / (s + self.derivative_n)
-        neural = (
-            (p["kp"] + p["ki"] / s + p["kd"] * d) * np.exp(-s * p["tau"]) * (wn / (s + wn)) ** 2
-        )
-        inv_delta2 = (
-            1.0 / np.abs(self.inertia * s * s - self.mgh + p["k"] + p["b"] * s + neural) ** 2
-        )
-        return np.stack([np.abs(neural) ** 2 * inv_delta2, nms2 * inv_delta2, inv_delta2])
+        nms = 1.0 / (1.0 + p["inv_omega_n"] * s) ** 2
+        pid = p["kp"] + p["ki"] * self.inv_s + p["kd"] * self.dterm
+        neural = pid * np.exp(-s * p["tau"]) * nms
+        q = 1.0 / np.abs(self.plant + p["k"] + p["b"] * s + neural) ** 2
+        return np.stack([np.abs(neural) ** 2 * q, np.abs(nms) ** 2 * q, q])
 
     def spectrum(self, p: Mapping[str, float]) -> FloatArray:
         """One-sided recorded spectrum (rad^2/Hz or N^2 m^2/Hz) at ``self.f``."""
-        sd2 = np.array([p[name] ** 2 for name in NOISE_NAMES])
-        total = (sd2 @ (self.responses(p) * self.noise_shape)).reshape(self.shape)
-        return (2.0 * total.sum(axis=0) + 2.0 * p["sd_sensor"] ** 2 / self.fs) * self.post
+        return self.spectrum_and_gradient(p, ())[0]
+
+    def spectrum_and_gradient(
+        self, p: Mapping[str, float], names: Sequence[str]
+    ) -> tuple[FloatArray, FloatArray]:
+        """Return the spectrum S at ``self.f`` and its derivatives by ``names``, (len, n_f).
+
+        Derivatives in the fitted coordinates: by the gains, tau and 1/wn themselves, by
+        the logarithm of each SD (:data:`LOG_PARAMETERS`). Closed form (:func:`_kernel`):
+        per alias point the loop's part is c = q A, q = 1 / |Delta|^2 and
+        A = w1 |N|^2 + w2 |G|^2 + w3 (w_i = sd_i^2 times the noise's shape and the
+        filter's weight), N = PID e^{-s tau} G the neural path and G = 1 / (1 + s / wn)^2.
+        A parameter x that moves Delta by X = dDelta/dx gives::
+
+            dc/dx = q [dA/dx - 2 A Re(conj(Delta) X) q]
+
+        with X = 1 (K), s (B), e^{-s tau} G (Kp), e^{-s tau} G / s (Ki),
+        e^{-s tau} G D(s) (Kd), -s N (tau) and N dlog G / d(1/wn) (1/wn), and dA/dx =
+        2 w1 Re(conj(N) dN/dx) + w2 d|G|^2/dx (dN/dx = X but for K and B, 0). By an
+        SD's logarithm, dS = 2 S_i (the part of S of noise i, or of the sensor).
+        """
+        theta = np.array([p[name] for name in PARAMETERS], dtype=float)
+        return self.evaluate(theta, np.array([PARAMETERS.index(n) for n in names], np.int64))
+
+    def evaluate(
+        self, theta: FloatArray, which: NDArray[np.int64]
+    ) -> tuple[FloatArray, FloatArray]:
+        """Return :meth:`spectrum_and_gradient` of a vector of :data:`PARAMETERS`.
+
+        ``theta`` holds every parameter in that order; ``which`` the indices of those
+        the derivatives are by.
+        """
+        return _kernel(theta, which, self.s, self.plant, self.inv_s, self.dterm,
+                       self.noise_shape, self.fold, self.post, self.fs)  # fmt: skip
+
+
+@njit(cache=True)
+def _kernel(theta, which, s, plant, inv_s, dterm, shape, fold, post, fs):  # pragma: no cover
+    """S and dS/dx (x: ``which``, indices of PARAMETERS) at each frequency (the method doc).
+
+    One pass over the alias points (Numba: the fit calls it hundreds of times on a few
+    hundred points, where NumPy's per-operation cost would dominate).
+    """
+    k, b, kp, ki, kd, tau, a = theta[0], theta[1], theta[2], theta[3], theta[4], theta[5], theta[6]
+    v1, v2, v3 = theta[7] ** 2, theta[8] ** 2, theta[9] ** 2
+    nf = post.size
+    n_d = which.size
+    spec = np.zeros(nf)
+    ds = np.zeros((n_d, nf))
+    for i in range(s.size):
+        si = s[i]
+        aw = a * si.imag
+        r = complex(1.0, -aw) / (1.0 + aw * aw)  # 1 / (1 + a s), s = j w
+        g = r * r
+        eg = complex(np.cos(si.imag * tau), -np.sin(si.imag * tau)) * g
+        neural = (kp + ki * inv_s[i] + kd * dterm[i]) * eg
+        delta = plant[i] + k + b * si + neural
+        q = 1.0 / (delta.real * delta.real + delta.imag * delta.imag)
+        p1 = v1 * shape[0, i] * (neural.real * neural.real + neural.imag * neural.imag)
+        p2 = v2 * shape[1, i] * (g.real * g.real + g.imag * g.imag)
+        p3 = v3 * shape[2, i]
+        amp = p1 + p2 + p3
+        j = fold[i]
+        spec[j] += 2.0 * amp * q
+        if n_d == 0:
+            continue
+        v = -2.0 * q * q * amp * delta.conjugate()  # dc/dDelta: dc = Re(v X)
+        u = 2.0 * q * v1 * shape[0, i] * neural.conjugate() + v  # dc/dN
+        dlog_g = -2.0 * si * r
+        for m in range(n_d):
+            c = which[m]
+            if c == 0:
+                dc = v.real
+            elif c == 1:
+                dc = (v * si).real
+            elif c == 2:
+                dc = (u * eg).real
+            elif c == 3:
+                dc = (u * eg * inv_s[i]).real
+            elif c == 4:
+                dc = (u * eg * dterm[i]).real
+            elif c == 5:
+                dc = -(u * si * neural).real
+            elif c == 6:  # |G|^2 moves too: d|G|^2 = 2 |G|^2 Re(dlog G)
+                dc = (u * neural * dlog_g).real + 2.0 * q * p2 * dlog_g.real
+            elif c == 7:
+                dc = 2.0 * p1 * q
+            elif c == 8:
+                dc = 2.0 * p2 * q
+            elif c == 9:
+                dc = 2.0 * p3 * q
+            else:
+                dc = 0.0
+            ds[m, j] += 2.0 * dc
+    sensor = 2.0 * theta[10] ** 2 / fs
+    for j in range(nf):
+        spec[j] = (spec[j] + sensor) * post[j]
+        for m in range(n_d):
+            ds[m, j] = (2.0 * sensor if which[m] == 10 else ds[m, j]) * post[j]
+    return spec, ds
+
+
+@njit(cache=True)
+def whittle_score(spec, ds, counts, power, diff, info):  # pragma: no cover
+    """-l = sum_b c_b log S_D + I_b / S_D, its gradient and (``info``) F = sum c g g^T.
+
+    ``spec`` and ``ds`` from :meth:`SpectrumModel.evaluate` (g = ds / spec, the
+    derivatives of log S); ``counts``, ``power`` the ordinates and periodogram sums per
+    bin; ``diff`` the differencing's D(f). A spectrum not finite and positive gives
+    -l = 1e30 and a zero gradient.
+    """
+    n_d, nf = ds.shape
+    grad = np.zeros(n_d)
+    fisher = np.zeros((n_d, n_d))
+    g = np.empty(n_d)
+    value = 0.0
+    for j in range(nf):
+        sd = spec[j] * diff[j]
+        if not (sd > 0.0 and np.isfinite(sd)):
+            return 1e30, np.zeros(n_d), fisher
+        ratio = power[j] / sd
+        value += counts[j] * np.log(sd) + ratio
+        weight = counts[j] - ratio
+        inv = 1.0 / spec[j]
+        for m in range(n_d):
+            g[m] = ds[m, j] * inv
+            grad[m] += weight * g[m]
+        if info:
+            for m in range(n_d):
+                cg = counts[j] * g[m]
+                for n in range(m + 1):
+                    fisher[m, n] += cg * g[n]
+    if info:
+        for m in range(n_d):
+            for n in range(m):
+                fisher[n, m] = fisher[m, n]
+    return value, grad, fisher
 
 
 def check_parameters(name: str, params: Any, *, complete: bool = True) -> dict[str, float]:
