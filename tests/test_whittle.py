@@ -328,10 +328,6 @@ def test_fit_recovers_the_gains_from_torque(design):
 @pytest.mark.parametrize(
     "change, match",
     [
-        (dict(thetas=[np.r_[np.nan, np.zeros(999)]]), r"thetas\[0\]"),
-        (dict(thetas=[np.random.default_rng(0).standard_normal(300)]), r"thetas\[0\].*at least"),
-        (dict(thetas=[np.full(1000, 0.01)]), r"thetas\[0\] is constant"),
-        (dict(body={"m": 60.0, "h": -0.9, "inertia": 55.0}), "body.*m g h"),
         (dict(body={"m": 60.0, "h": 0.9}), "body"),
         (dict(fixed={"gain": 1.0}), "fixed"),
         (dict(fixed={"tau": -0.1}), r"fixed\['tau'\]"),
@@ -366,6 +362,141 @@ def test_crlb_refuses_bad_input(change, match):
     kw.update(change)
     with pytest.raises((ValueError, TypeError), match=match):
         whittle_crlb(**kw)
+
+
+def _lean(n: int = 1000) -> np.ndarray:
+    return 1e-3 * np.random.default_rng(0).standard_normal(n)
+
+
+WHITTLE_KW = dict(fs=FS, body=AVERAGE, noise_taus=[0, 0, 0], n_starts=1)
+
+
+@pytest.mark.bad_input(
+    "library",
+    "NaN or infinity in a trial given to `fit_whittle`, `fit_delayed_pid` or `pid_nms_regressors`",
+    "`thetas[0] contains NaN or infinite values` (`theta …` for one trial's regressors)",
+)
+def test_nan_in_a_trial_is_refused_naming_it():
+    from quietstance.identification.controller import fit_delayed_pid, pid_nms_regressors
+
+    bad = _lean(6000)
+    bad[7] = np.nan
+    with pytest.raises(ValueError, match=r"thetas\[1\] contains NaN or infinite"):
+        fit_whittle([_lean(), bad], **WHITTLE_KW)
+    with pytest.raises(ValueError, match=r"thetas\[0\] contains NaN or infinite"):
+        fit_whittle([np.r_[np.inf, _lean()]], **WHITTLE_KW, channel="torque")
+    with pytest.raises(ValueError, match=r"thetas\[0\] contains NaN or infinite"):
+        fit_delayed_pid([bad], [_lean(6000)], FS, 0.08, 0.1)
+    with pytest.raises(ValueError, match=r"torques\[0\] contains NaN or infinite"):
+        fit_delayed_pid([_lean(6000)], [bad], FS, 0.08, 0.1)
+    with pytest.raises(ValueError, match=r"theta contains NaN or infinite"):
+        pid_nms_regressors(bad, FS, 0.08, 0.1)
+
+
+@pytest.mark.bad_input(
+    "library",
+    "A trial too short: under 5 s (`MIN_DURATION`) for `fit_whittle` and `whittle_crlb`'s "
+    "`durations`; for `fit_delayed_pid` no longer than discard_s fs + τ fs + 3 (or the "
+    "longest instrument lag + 1) and 10 rows; for `pid_nms_regressors` no longer than "
+    "τ fs + 3",
+    "`thetas[0] has 400 samples (4 s at 100 Hz); fit_whittle needs at least 500 "
+    "(MIN_DURATION = 5 s: …)`; `thetas[0] has 121 samples; fit_delayed_pid needs more than "
+    "121: discard_s fs = 100, tau fs = 8 and 3 (…), then 10 rows`; `theta has 11 samples; "
+    "the regressors need more than tau fs + 3 = 11 (…): no row would be valid`",
+)
+def test_a_trial_too_short_is_refused_saying_what_it_needs():
+    from quietstance.identification.controller import fit_delayed_pid, pid_nms_regressors
+
+    with pytest.raises(ValueError, match=r"thetas\[1\] has 400 samples \(4 s at 100 Hz\); "
+                       r"fit_whittle needs at least 500 \(MIN_DURATION = 5 s"):  # fmt: skip
+        fit_whittle([_lean(), _lean(400)], **WHITTLE_KW)
+    with pytest.raises(ValueError, match="durations must be >= 5"):
+        whittle_crlb(WHITE, FS, AVERAGE, [60.0, 4.0], free=["k"], noise_taus=[0, 0, 0])
+    fit_whittle([_lean(500)], **WHITTLE_KW, fixed={k: v for k, v in WHITE.items() if k[:2] != "sd"})
+    lean = _lean(121)
+    with pytest.raises(ValueError, match=r"thetas\[0\] has 121 samples; fit_delayed_pid needs "
+                       r"more than 121: discard_s fs = 100, tau fs = 8 and 3"):  # fmt: skip
+        fit_delayed_pid([lean], [lean], FS, 0.08, 0.1)
+    fit_delayed_pid([_lean(122)], [_lean(122)], FS, 0.08, 0.1)  # the shortest it takes
+    with pytest.raises(ValueError, match=r"more than 24: the longest instrument lag \+ 1 = 14"):
+        fit_delayed_pid([lean[:24]], [lean[:24]], FS, 0.08, 0.1, discard_s=0.0)
+    with pytest.raises(ValueError, match=r"theta has 11 samples; the regressors need more than "
+                       r"tau fs \+ 3 = 11"):  # fmt: skip
+        pid_nms_regressors(lean[:11], FS, 0.08, 0.1)
+    assert pid_nms_regressors(lean[:12], FS, 0.08, 0.1).shape == (12, 5)
+
+
+@pytest.mark.bad_input(
+    "library",
+    "A delay τ of no whole number of samples (0.085 s at 100 Hz) given to the regressions "
+    "(`fit_delayed_pid`, `pid_nms_regressors`)",
+    "`the delay tau = 0.085 s must be a whole number (>= 1) of samples at 100.0 Hz`; "
+    "`fit_whittle` needs none (its delay is exact) and fits with it",
+)
+def test_a_delay_of_no_whole_samples_is_refused_by_the_regressions_only():
+    from quietstance.identification.controller import fit_delayed_pid, pid_nms_regressors
+
+    lean = _lean(6000)
+    message = r"the delay tau = 0.085 s must be a whole number \(>= 1\) of samples at 100.0 Hz"
+    with pytest.raises(ValueError, match=message):
+        fit_delayed_pid([lean], [lean], FS, 0.085, 0.1)
+    with pytest.raises(ValueError, match=message):
+        pid_nms_regressors(lean, FS, 0.085, 0.1)
+    fixed = {k: v for k, v in WHITE.items() if k[:2] != "sd"} | {"tau": 0.085}
+    fit = fit_whittle([lean], **WHITTLE_KW, fixed=fixed)
+    assert fit.estimates["tau"] == 0.085
+
+
+@pytest.mark.bad_input(
+    "library",
+    "A body with m g h <= 0 (h = 0 or negative: no inverted pendulum) given to "
+    "`fit_whittle`, `whittle_crlb` or `sway_spectrum`",
+    "`body must have m g h > 0 (an inverted pendulum); got m g h = 0`",
+)
+def test_a_body_with_no_positive_mgh_is_refused():
+    flat = {"m": 60.0, "h": 0.0, "inertia": 55.0}
+    message = r"body must have m g h > 0 \(an inverted pendulum\); got m g h = 0"
+    with pytest.raises(ValueError, match=message):
+        fit_whittle([_lean()], **dict(WHITTLE_KW, body=flat))
+    with pytest.raises(ValueError, match=message):
+        whittle_crlb(WHITE, FS, flat, [60.0], free=["k"], noise_taus=[0, 0, 0])
+    with pytest.raises(ValueError, match="m g h > 0.*got m g h = -"):
+        sway_spectrum(WHITE, [1.0], FS, dict(flat, h=-0.9), noise_taus=[0, 0, 0])
+
+
+@pytest.mark.bad_input(
+    "library",
+    "No sway: a constant trial given to `fit_whittle` or `fit_delayed_pid`",
+    "`thetas[0] is constant: no sway to fit`; `the design is singular: no sway to identify "
+    "the controller from`",
+)
+def test_a_constant_trial_is_refused_as_no_sway():
+    from quietstance.identification.controller import fit_delayed_pid
+
+    with pytest.raises(ValueError, match=r"thetas\[1\] is constant: no sway to fit"):
+        fit_whittle([_lean(), np.full(1000, 0.01)], **WHITTLE_KW)
+    with pytest.raises(ValueError, match=r"thetas\[0\] is constant"):
+        fit_whittle([np.full(1000, 5.0)], **WHITTLE_KW, channel="torque")
+    with pytest.raises(ValueError, match="the design is singular: no sway"):
+        fit_delayed_pid([np.full(6000, 0.01)], [_lean(6000)], FS, 0.08, 0.1)
+
+
+@pytest.mark.bad_input(
+    "library",
+    "An unknown channel (`channel='cop'`, or not a string) given to `fit_whittle`, "
+    "`whittle_crlb` or `sway_spectrum`",
+    "`channel must be one of ['lean', 'torque']; got 'cop'` (a `TypeError` for a "
+    "non-string); a COP is given as the torque m g COP with `channel='torque'`",
+)
+def test_an_unknown_channel_is_refused():
+    message = r"channel must be one of \['lean', 'torque'\]; got 'cop'"
+    with pytest.raises(ValueError, match=message):
+        fit_whittle([_lean()], **WHITTLE_KW, channel="cop")
+    with pytest.raises(ValueError, match=r"channel must be one of .*; got 'Torque'"):
+        whittle_crlb(WHITE, FS, AVERAGE, [60.0], free=["k"], noise_taus=[0, 0, 0],
+                     channel="Torque")  # fmt: skip
+    with pytest.raises(TypeError, match=r"channel must be one of .* \(a str\); got 1"):
+        sway_spectrum(WHITE, [1.0], FS, AVERAGE, noise_taus=[0, 0, 0], channel=1)
 
 
 def test_spectrum_refuses_bad_input():

@@ -68,8 +68,8 @@ from numpy.typing import ArrayLike, NDArray
 
 from .._checks import array, real, trials
 from ..models.neuromuscular import nms_discrete
-from .gram import ControllerFit, fit_from_gram, fit_setup, gram_of_parts
-from .regressors import GAINS, HOLDS, delayed_pid_columns
+from .gram import MIN_ROWS, ControllerFit, fit_from_gram, fit_setup, gram_of_parts
+from .regressors import GAINS, HOLDS, delay_steps, delayed_pid_columns
 
 __all__ = [
     "GAINS",
@@ -155,6 +155,13 @@ def pid_nms_regressors(
     [1.0, 0.0, 1.0, 1.71, 0.0]
     """
     th = np.ascontiguousarray(array("theta", theta, ndim=1))
+    n_delay = delay_steps(tau, fs)
+    if th.size <= n_delay + 3:
+        raise ValueError(
+            f"theta has {th.size} samples; the regressors need more than tau fs + 3 = "
+            f"{n_delay + 3} (the delay, then the delayed second-order rate and the NMS "
+            "filter's first sample): no row would be valid"
+        )
     return delayed_pid_columns(th, fs, tau, inv_omega_n, np.empty((th.size, 5)), True, hold=hold)
 
 
@@ -235,6 +242,7 @@ def fit_delayed_pid(
             f"thetas and torques must hold one torque series per lean series; got "
             f"{len(thetas)} and {len(torques)}"
         )
+    _check_lengths(thetas, fs, tau, discard_s, start, [*lags_th, *lags_tq])
     as_part = [x.reshape(1, -1) for x in (*thetas, *torques)]
     gram, n_used, _ = gram_of_parts(
         as_part[: len(thetas)],
@@ -251,3 +259,27 @@ def fit_delayed_pid(
         gram, one, (len(lags_th), len(lags_tq)), n_used, len(thetas), estimators, inv_omega_n
     )
     return fits[estimator]
+
+
+def _check_lengths(thetas, fs, tau, discard_s, start, lags) -> None:
+    """Refuse a trial with no more than ``start + MIN_ROWS`` samples, naming it and why.
+
+    The first usable sample ``start`` is the later of discard_s fs + tau fs + 3 (the
+    delay, then the delayed second-order rate and the NMS filter's first sample) and
+    the longest instrument lag + 1.
+    """
+    need = start + MIN_ROWS
+    for i, th in enumerate(thetas):
+        if th.size <= need:
+            n_delay = delay_steps(tau, fs)
+            discard = int(round(discard_s * fs))
+            why = (
+                f"the longest instrument lag + 1 = {start}"
+                if start > discard + n_delay + 3
+                else f"discard_s fs = {discard}, tau fs = {n_delay} and 3 (the delayed "
+                "second-order rate and the NMS filter's first sample)"
+            )
+            raise ValueError(
+                f"thetas[{i}] has {th.size} samples; fit_delayed_pid needs more than {need}: "
+                f"{why}, then {MIN_ROWS} rows"
+            )

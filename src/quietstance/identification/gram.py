@@ -36,6 +36,9 @@ __all__ = [
 
 FloatArray = NDArray[np.float64]
 
+MIN_ROWS = 10
+"""Rows beyond a trial's first usable sample that model 2's fits ask of it."""
+
 
 @dataclass(frozen=True)
 class ControllerFit:
@@ -244,8 +247,8 @@ def gram_of_parts(
             raise ValueError(f"trial {t} has {(len(th), len(tq))} parts; trial 0 {shape}")
         shape = (p, q) = (len(th), len(tq))
         m = th.shape[1]
-        if m <= start + 10:
-            raise ValueError(f"trial {t} has {m} samples; it needs more than {start + 10}")
+        if m <= start + MIN_ROWS:
+            raise ValueError(f"trial {t} has {m} samples; it needs more than {start + MIN_ROWS}")
         if not np.isfinite(tq).all():
             raise ValueError(f"trial {t}: the torque is not finite")
         # the columns, written in place: [X(theta_p)], [T_q], [Z(theta_p)], [Z(T_q)]

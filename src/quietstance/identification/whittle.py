@@ -320,8 +320,15 @@ def fit_whittle(
     const, free, max_rel = _setup(fs, body, noise_taus, lowpass, filter_rate, n_alias,
                                   derivative_n, free, max_relative_se, channel)  # fmt: skip
     fs = const["fs"]
-    data = trials("thetas", thetas, min_samples=int(np.ceil(MIN_DURATION * fs)))
+    data = trials("thetas", thetas)
+    need = int(np.ceil(MIN_DURATION * fs - 1e-9))
     for i, x in enumerate(data):
+        if x.size < need:
+            raise ValueError(
+                f"thetas[{i}] has {x.size} samples ({x.size / fs:g} s at {fs:g} Hz); "
+                f"fit_whittle needs at least {need} (MIN_DURATION = {MIN_DURATION:g} s: the "
+                "periodogram must resolve the sway below 1 Hz)"
+            )
         if np.ptp(x) == 0:
             raise ValueError(f"thetas[{i}] is constant: no sway to fit")
     lim = dict(DEFAULT_BOUNDS)
@@ -387,7 +394,8 @@ def fit_whittle(
     for q, s in bnd.se.items():
         if q in LOG_PARAMETERS:
             r = bnd.relative_se[q]
-            ci[q] = (bnd.values[q] * np.exp(-_Z * r), bnd.values[q] * np.exp(_Z * r))
+            with np.errstate(over="ignore"):  # an SD the data do not bound: (0, inf)
+                ci[q] = (bnd.values[q] * np.exp(-_Z * r), bnd.values[q] * np.exp(_Z * r))
         else:
             ci[q] = (bnd.values[q] - _Z * s, bnd.values[q] + _Z * s)
     edge = np.isclose(best.x, zlo, rtol=0, atol=1e-6 * (zhi - zlo)) | np.isclose(
@@ -416,7 +424,7 @@ def _polish(scored, x, value, lo, hi, tol=_POLISH_TOL, max_iter=50):
     value, grad, info = scored(x, True)
     for _ in range(max_iter):
         held = ((x <= lo) & (grad > 0)) | ((x >= hi) & (grad < 0))
-        while True:
+        for _ in range(x.size + 1):  # each pass holds one more parameter, or stops
             move = ~held
             if not move.any():
                 return x, value
@@ -433,6 +441,8 @@ def _polish(scored, x, value, lo, hi, tol=_POLISH_TOL, max_iter=50):
             if not blocked.any():
                 break
             held |= blocked
+        else:
+            return x, value
         predicted = -float(grad @ step)
         if predicted / 2 < tol:
             break
