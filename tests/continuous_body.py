@@ -9,10 +9,18 @@ each step (flat spectrum far beyond the lab's band). The lab then records the le
 the ankle torque through a low-pass filter (Butterworth, zero-phase or causal) and keeps
 every (1 / (h fs))-th sample.
 
-State x = (theta, theta', int theta, y, y'), y the NMS output::
+State x = (theta, theta', int theta, y, y', w, w', int w), y the NMS output of the
+lean's PID command, w that of the delayed sensory noise n1 (the noise the controller
+sees added to the lean)::
 
-    I theta'' = m g h theta - T,   T = K theta + B theta' + y + d
-    y'' = wn^2 (u(t - tau) - y) - 2 wn y',   u = Kp theta + Ki int theta + Kd theta'
+    I theta'' = m g h theta - T,   T = K theta + B theta' + y + Kp w + Ki int w + Kd w' + d
+    y'' = wn^2 (u(t - tau) + n2 - y) - 2 wn y',   u = Kp theta + Ki int theta + Kd theta'
+    w'' = wn^2 (n1(t - tau) - w) - 2 wn w'
+
+so that the torque is NMS [e^{-s tau} PID (theta + n1) + n2] + K theta + B theta' + d:
+the NMS filter and the PID are linear, so PID acts on the filtered n1 (w), whose rate
+w' is a state, and no derivative of the rough OU n1 is needed. n1 is held over each
+step and delayed by whole steps (tau / h), exactly.
 """
 
 from __future__ import annotations
@@ -29,15 +37,18 @@ MASANI = {"k": 600.0, "b": 5.0, "kp": 100.0, "ki": 100.0, "kd": 200.0}
 
 
 @njit(cache=False)
-def _deriv(x, u_del, d, p, m=0.0):
-    mgh, inertia, k, b, wn = p[0], p[1], p[2], p[3], p[7]
-    torque = k * x[0] + b * x[1] + x[3] + d
-    out = np.empty(5)
+def _deriv(x, u_del, d, p, m=0.0, n1_del=0.0):
+    mgh, inertia, k, b, kp, ki, kd, wn = p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]
+    torque = k * x[0] + b * x[1] + x[3] + kp * x[5] + ki * x[7] + kd * x[6] + d
+    out = np.empty(8)
     out[0] = x[1]
     out[1] = (mgh * x[0] - torque) / inertia
     out[2] = x[0]
     out[3] = x[4]
     out[4] = wn * wn * (u_del + m - x[3]) - 2.0 * wn * x[4]
+    out[5] = x[6]
+    out[6] = wn * wn * (n1_del - x[5]) - 2.0 * wn * x[6]
+    out[7] = x[5]
     return out, torque
 
 
@@ -49,7 +60,7 @@ def _command(x, dx, p):
 
 
 @njit(cache=False)
-def _rk4(n_steps, n_delay, h, p, dist, motor):
+def _rk4(n_steps, n_delay, h, p, dist, motor, sensory):
     """Integrate; return theta and the ankle torque T at every step.
 
     The command's derivative jumps where the disturbance does (theta'' does): each
@@ -61,9 +72,10 @@ def _rk4(n_steps, n_delay, h, p, dist, motor):
     u_hist = np.zeros(n_steps + 1)  # u at step j (the loop starts at rest: u = 0 before)
     du_right = np.zeros(n_steps + 1)  # du/dt just after step j (that step's disturbance)
     du_left = np.zeros(n_steps + 1)  # du/dt just before step j (the previous step's)
-    x = np.zeros(5)
+    x = np.zeros(8)
     for j in range(n_steps):
         d, m = dist[j], motor[j]
+        s1 = sensory[j - n_delay] if j >= n_delay else 0.0  # n1(t - tau), held over the step
         # the delayed command at t, t + h/2 and t + h (steps j - n, j - n + 1/2, j - n + 1)
         i0 = j - n_delay
         u0, du0, u1, du1 = 0.0, 0.0, 0.0, 0.0
@@ -72,13 +84,13 @@ def _rk4(n_steps, n_delay, h, p, dist, motor):
         if i0 + 1 >= 0:
             u1, du1 = u_hist[i0 + 1], du_left[i0 + 1]
         u_half = 0.5 * (u0 + u1) + h * (du0 - du1) / 8.0  # cubic Hermite at the midpoint
-        k1, tq = _deriv(x, u0, d, p, m)
+        k1, tq = _deriv(x, u0, d, p, m, s1)
         if j == 0:
             u_hist[0], du_right[0] = _command(x, k1, p)
         theta[j], torque[j] = x[0], tq
-        k2, _ = _deriv(x + 0.5 * h * k1, u_half, d, p, m)
-        k3, _ = _deriv(x + 0.5 * h * k2, u_half, d, p, m)
-        k4, _ = _deriv(x + h * k3, u1, d, p, m)
+        k2, _ = _deriv(x + 0.5 * h * k1, u_half, d, p, m, s1)
+        k3, _ = _deriv(x + 0.5 * h * k2, u_half, d, p, m, s1)
+        k4, _ = _deriv(x + h * k3, u1, d, p, m, s1)
         x = x + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
         # the new state's command and its derivative on either side of step j + 1: theta''
         # with this step's disturbance (left) and the next one's (right), and the delayed
@@ -87,8 +99,9 @@ def _rk4(n_steps, n_delay, h, p, dist, motor):
         u_next_del = u_hist[i_next] if i_next >= 0 else 0.0
         d_next = dist[j + 1] if j + 1 < n_steps else d
         m_next = motor[j + 1] if j + 1 < n_steps else m
-        dx_left, _ = _deriv(x, u_next_del, d, p, m)
-        dx_right, _ = _deriv(x, u_next_del, d_next, p, m_next)
+        s_next = sensory[j + 1 - n_delay] if j + 1 >= n_delay and j + 1 < n_steps else s1
+        dx_left, _ = _deriv(x, u_next_del, d, p, m, s1)
+        dx_right, _ = _deriv(x, u_next_del, d_next, p, m_next, s_next)
         u_hist[j + 1], du_left[j + 1] = _command(x, dx_left, p)
         _, du_right[j + 1] = _command(x, dx_right, p)
     return theta, torque
@@ -122,20 +135,24 @@ def simulate_lab(
     disturbance_step: float | None = None,
     ou_motor: tuple[float, float] | None = None,
     ou_torque: tuple[float, float] | None = None,
+    ou_sensory: tuple[float, float] | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Return (theta in rad, torque in N m) recorded at ``fs`` after the lab's filter.
 
     The white disturbance torque d has density ``disturbance_psd`` (N^2 m^2 / Hz; per
     step SD sqrt(psd / h); 2.25 is the identification study's white design, 15 N m per
-    10-ms sample). The returned torque is the loop's own, K theta + B theta' + y, with
-    ``measured_disturbance`` False (a noise-free torque: the relation model 2 fits holds
-    exactly), or the whole ankle torque T with d in it. ``lowpass_hz`` None records
+    10-ms sample). The returned torque is the loop's own, K theta + B theta' + y (and
+    the sensory noise's part, Kp w + Ki int w + Kd w'), with ``measured_disturbance``
+    False (a noise-free torque: without n1 the relation model 2 fits holds exactly), or
+    the whole ankle torque T = m g h theta - I theta'' with d in it. ``lowpass_hz`` None records
     without a filter (aliasing). ``disturbance_step`` (a multiple of h; default h) holds
     each disturbance value that long: the same input at any step h, for a convergence
     check. ``ou_motor`` and ``ou_torque`` (SD, time constant in s) add Ornstein-Uhlenbeck
     noises, exact recursion at step h, held over each step: motor noise n2 on the NMS
     filter's input (y'' = wn^2 (u(t - tau) + n2 - y) - 2 wn y') and torque noise n3 on
     the ankle torque (with the white disturbance; set ``disturbance_psd`` 0 to drop it).
+    ``ou_sensory`` (SD in rad, time constant in s) adds the sensory noise n1 to the lean
+    the controller sees (the module doc: PID acts on theta + n1, delayed, then NMS).
     """
     body = body or AVERAGE
     gains = gains or MASANI
@@ -166,7 +183,10 @@ def simulate_lab(
         motor = _ou(rng, n_keep, h, *ou_motor)
     if ou_torque is not None:
         dist = dist + _ou(rng, n_keep, h, *ou_torque)
-    theta, torque = _rk4(n_keep, int(round(n_delay)), h, p, dist, motor)
+    sensory = np.zeros(n_keep)
+    if ou_sensory is not None:
+        sensory = _ou(rng, n_keep, h, *ou_sensory)
+    theta, torque = _rk4(n_keep, int(round(n_delay)), h, p, dist, motor, sensory)
     if not measured_disturbance:
         torque = torque - dist
     if lowpass_hz is not None:

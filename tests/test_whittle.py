@@ -104,26 +104,30 @@ def test_aliasing_truncation_is_small():
 
 
 @functools.cache
-def _oracle(duration, seed, psd, motor, torque):
+def _oracle(duration, seed, psd, motor, torque, sensory=None):
     theta, _ = simulate_lab(duration, fs=FS, h=H, disturbance_psd=psd, ou_motor=motor,
-                            ou_torque=torque, lowpass_hz=10.0, seed=seed)  # fmt: skip
+                            ou_torque=torque, ou_sensory=sensory, lowpass_hz=10.0,
+                            seed=seed)  # fmt: skip
     return theta
 
 
 @pytest.mark.parametrize(
-    "psd, motor, torque",
-    [(2.25, None, None), (0.0, (4.5, 1.0), (2.0, 0.25))],
-    ids=["white-n3", "ou-n2-n3"],
-)
-def test_spectrum_matches_a_fine_step_simulation(psd, motor, torque):
+    "psd, motor, torque, sensory",
+    [(2.25, None, None, None), (0.0, (4.5, 1.0), (2.0, 0.25), None),
+     (0.0, None, None, (0.01, 1.0)), (0.0, (4.5, 100.0), (0.2, 0.25), (0.005, 100.0))],
+    ids=["white-n3", "ou-n2-n3", "ou-n1", "the cohort's n1-n3"],
+)  # fmt: skip
+def test_spectrum_matches_a_fine_step_simulation(psd, motor, torque, sensory):
     """Welch PSD of 1000 s of the RK4 oracle through the 10 Hz zero-phase filter."""
     sensor = 2e-5
-    theta = _oracle(1000.0, 7, psd, motor, torque)
+    theta = _oracle(1000.0, 7, psd, motor, torque, sensory)
     theta = theta + sensor * np.random.default_rng(1).standard_normal(theta.size)
     f, pxx = welch(theta, fs=FS, nperseg=2000)
-    p = dict(LOOP, sd_n1=0.0, sd_n2=motor[0] if motor else 0.0,
-             sd_n3=np.sqrt(psd * FS) if psd else torque[0], sd_sensor=sensor)  # fmt: skip
-    taus = [1.0, motor[1] if motor else 1.0, torque[1] if torque else 0.0]
+    p = dict(LOOP, sd_n1=sensory[0] if sensory else 0.0, sd_n2=motor[0] if motor else 0.0,
+             sd_n3=np.sqrt(psd * FS) if psd else torque[0] if torque else 0.0,
+             sd_sensor=sensor)  # fmt: skip
+    taus = [sensory[1] if sensory else 1.0, motor[1] if motor else 1.0,
+            torque[1] if torque else 0.0]  # fmt: skip
     ok = (f >= 0.3) & (f <= 12.0)
     model = sway_spectrum(p, f[ok], FS, AVERAGE, noise_taus=taus, lowpass=LOWPASS,
                           filter_rate=1 / H)  # fmt: skip
@@ -177,11 +181,13 @@ START = dict(k=400.0, b=20.0, kp=300.0, ki=50.0, kd=150.0)
 
 @functools.cache
 def _trials(design: str, n: int = 5, duration: float = 300.0):
-    kw = dict(psd=2.25, motor=None, torque=None) if design == "white" else dict(
-        psd=0.0, motor=(4.5, 100.0), torque=(0.2, 0.25))  # fmt: skip
+    """5 x 300 s of the oracle's lean with 20 urad of sensor noise: white n3, or the
+    cohort's three OU noises (n1 0.005 rad and n2 4.5 N m of 100 s, n3 0.2 N m of 0.25 s)."""
+    kw = dict(psd=2.25, motor=None, torque=None, sensory=None) if design == "white" else dict(
+        psd=0.0, motor=(4.5, 100.0), torque=(0.2, 0.25), sensory=(0.005, 100.0))  # fmt: skip
     rng = np.random.default_rng(11)
     return [
-        _oracle(duration, 100 + i, kw["psd"], kw["motor"], kw["torque"])
+        _oracle(duration, 100 + i, kw["psd"], kw["motor"], kw["torque"], kw["sensory"])
         + 2e-5 * rng.standard_normal(int(duration * FS))
         for i in range(n)
     ]
@@ -219,15 +225,22 @@ def test_the_untapered_periodogram_biases_the_fit():
     assert abs(raw.estimates["k+kp"] - 700.0) > 5 * tapered.bound.se["k+kp"]
 
 
-def test_fit_recovers_total_stiffness_under_coloured_noise():
-    """Coloured n2 (100 s) and n3 (0.25 s), tau and 1/wn known (the oracle has no n1)."""
-    params = dict(COLOURED, sd_n1=0.0)
-    truth = dict(params, **{"k+kp": 700.0, "b+kd": 205.0})
-    fixed = {"tau": 0.08, "inv_omega_n": 0.1, "sd_n1": 0.0}
-    fit = fit_whittle(_trials("coloured"), FS, AVERAGE, noise_taus=[100, 100, 0.25],
-                      fixed=fixed, start=START, lowpass=LOWPASS, filter_rate=1 / H)  # fmt: skip
-    _check_recovery(fit, truth, ["k+kp", "b+kd", "sd_n2", "sd_n3"])
-    assert abs(fit.estimates["k+kp"] / 700.0 - 1) < 0.1
+def test_fit_recovers_total_stiffness_under_the_cohorts_three_noises():
+    """The oracle's sensory n1, motor n2 and torque n3 (OU of 100, 100 and 0.25 s), tau and
+    1/wn known, the gains and the four amplitudes free: K + Kp within 3 of the bound's SEs
+    at the truth, and the fit's SE within 30 % of that bound (whittle_crlb)."""
+    truth = dict(COLOURED, **{"k+kp": 700.0, "b+kd": 205.0})
+    taus = [100.0, 100.0, 0.25]
+    fixed = {"tau": 0.08, "inv_omega_n": 0.1}
+    fit = fit_whittle(_trials("coloured"), FS, AVERAGE, noise_taus=taus, fixed=fixed,
+                      start=START, lowpass=LOWPASS, filter_rate=1 / H)  # fmt: skip
+    free = [q for q in PARAMETERS if q not in fixed]
+    bound = whittle_crlb(COLOURED, FS, AVERAGE, [300.0] * 5, free=free, noise_taus=taus,
+                         lowpass=LOWPASS, filter_rate=1 / H)  # fmt: skip
+    assert fit.converged
+    assert abs(fit.estimates["k+kp"] - 700.0) <= 3 * bound.se["k+kp"], (fit.estimates, bound.se)
+    assert abs(fit.bound.se["k+kp"] / bound.se["k+kp"] - 1) < 0.3
+    _check_recovery(fit, truth, ["ki", "sd_n3", "sd_sensor"])
 
 
 # ------------------------------------------------------------------ the torque channel

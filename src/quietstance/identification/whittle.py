@@ -105,6 +105,9 @@ ends with Fisher scoring (:func:`_polish`)."""
 _POLISH_TOL = 1e-6
 """The Fisher scoring's stop: predicted decrease of -l (a step of 1.4e-3 SEs)."""
 
+_POLISH_STALL = 1e-4
+"""The Fisher scoring also stops after a damped step that gained less than this in -l."""
+
 _Z = 1.959963984540054  # the normal's 97.5 % quantile
 
 
@@ -419,7 +422,8 @@ def _polish(scored, x, value, lo, hi, tol=_POLISH_TOL, max_iter=50):
     bound (those at a bound whose gradient points out), goes at most to the first bound
     it meets (which is then held), halves until -l decreases (Armijo), and the scoring
     stops when the predicted decrease grad' d / 2 is below ``tol`` (in -l: a step of
-    sqrt(2 tol) SEs).
+    sqrt(2 tol) SEs), or after a halved step that gained less than ``_POLISH_STALL``
+    (far from an optimum, where F is a poor model of the curvature).
     """
     value, grad, info = scored(x, True)
     for _ in range(max_iter):
@@ -448,9 +452,9 @@ def _polish(scored, x, value, lo, hi, tol=_POLISH_TOL, max_iter=50):
             break
         first = int(np.argmin(reach))
         alpha = min(1.0, float(reach[first]))
-        for _ in range(40):
+        for halvings in range(30):
             trial = np.clip(x + alpha * step, lo, hi)
-            if alpha == reach[first]:
+            if halvings == 0 and alpha == reach[first]:
                 trial[first] = hi[first] if step[first] > 0 else lo[first]
             new = scored(trial)[0]
             if new <= value - 1e-4 * alpha * predicted:
@@ -458,8 +462,11 @@ def _polish(scored, x, value, lo, hi, tol=_POLISH_TOL, max_iter=50):
             alpha /= 2
         else:
             break
+        stalled = halvings > 0 and value - new < _POLISH_STALL
         x = trial
         value, grad, info = scored(x, True)
+        if stalled:  # F is no model of -l here: leave L-BFGS-B's end, bettered
+            break
     return x, value
 
 
