@@ -174,6 +174,22 @@ def test_crlb_scales_with_trials():
     np.testing.assert_allclose(one.se["k+kp"] / five.se["k+kp"], np.sqrt(5), rtol=1e-6)
 
 
+def test_skipping_the_lowest_ordinates_costs_information():
+    """skip_lowest drops f_j, j <= skip, of each trial: in the bound and in the fit alike."""
+    kw = dict(free=GAINS + ["sd_n3", "sd_sensor"], noise_taus=[0, 0, 0], lowpass=LOWPASS)
+    full = whittle_crlb(WHITE, FS, AVERAGE, [300.0] * 5, **kw)
+    cut = whittle_crlb(WHITE, FS, AVERAGE, [300.0] * 5, skip_lowest=2, **kw)
+    assert full.n_ordinates - cut.n_ordinates == 2 * 5
+    assert 1.03 < cut.se["ki"] / full.se["ki"] < 1.15  # 8 %: the integral action's band
+    fixed = {k: v for k, v in WHITE.items() if k[:2] != "sd"}
+    lean = [1e-3 * np.random.default_rng(i).standard_normal(6000) for i in range(2)]
+    fits = [fit_whittle(lean, FS, AVERAGE, noise_taus=[0, 0, 0], fixed=fixed, n_starts=1,
+                        skip_lowest=k, bin_width=0.0) for k in (0, 3)]  # fmt: skip
+    assert fits[0].bound.n_ordinates - fits[1].bound.n_ordinates == 3 * 2
+    with pytest.raises(ValueError, match="skip_lowest must be >= 0"):
+        fit_whittle(lean, FS, AVERAGE, noise_taus=[0, 0, 0], skip_lowest=-1)
+
+
 # ------------------------------------------------------------------ the fit
 
 START = dict(k=400.0, b=20.0, kp=300.0, ki=50.0, kd=150.0)

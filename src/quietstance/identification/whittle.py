@@ -178,11 +178,14 @@ class WhittleFit:
         return pd.DataFrame(rows)
 
 
-def _periodograms(thetas: list[FloatArray], fs: float, band, taper: float, difference: bool):
+def _periodograms(
+    thetas: list[FloatArray], fs: float, band, taper: float, difference: bool, skip: int = 0
+):
     """Return the ordinates in the band, the periodogram and the taper's inflation.
 
-    The tapered periodogram of each trial (differenced if asked); the inflation is
-    n sum w^4 / (sum w^2)^2, the mean over the trials.
+    The tapered periodogram of each trial (differenced if asked), its lowest ``skip``
+    ordinates left out; the inflation is n sum w^4 / (sum w^2)^2, the mean over the
+    trials.
     """
     fr, pr, inflation = [], [], []
     for x in thetas:
@@ -190,7 +193,7 @@ def _periodograms(thetas: list[FloatArray], fs: float, band, taper: float, diffe
         n = dx.size
         w = tukey(n, taper) if taper > 0 else np.ones(n)
         f = np.arange(1, (n - 1) // 2 + 1) * fs / n
-        ok = (f > band[0]) & (f <= band[1])
+        ok = (f > band[0]) & (f <= band[1]) & (np.arange(f.size) >= skip)
         spec = 2.0 * np.abs(np.fft.rfft(w * (dx - dx.mean()))[1 : (n - 1) // 2 + 1]) ** 2
         fr.append(f[ok])
         pr.append(spec[ok] / (fs * np.sum(w * w)))
@@ -230,6 +233,7 @@ def fit_whittle(
     max_relative_se: float = 0.3,
     seed: int = 0,
     channel: str = "lean",
+    skip_lowest: int = 0,
 ) -> WhittleFit:
     """Fit the loop's gains, delay, NMS filter and noise levels to sway trials by Whittle.
 
@@ -286,6 +290,17 @@ def fit_whittle(
         spectrum is |m g h + I (2 pi f)^2|^2 times the lean's before the filter and the
         sampling, and its ``sd_sensor`` is in N m (start and bounds
         :data:`TORQUE_SENSOR` unless given).
+    skip_lowest : int, default 0
+        The lowest ordinates of each trial left out (f_j, j = 1..skip_lowest). The
+        tapered, mean-removed periodogram's first ordinates are biased where the
+        spectrum rises steeply from 0 (the integral action's dip, S ~ f^2): their
+        expectation is S smoothed by the taper's window, above S(f_j). Under white
+        torque noise (5 x 300 s, the default taper) that biases Ki by -0.5 SE and its
+        95 % intervals cover 0.91; 1 gives -0.13 SE (0.945) and 2 -0.05 SE (0.95), at
+        5 and 8 % on Ki's SE. Under slow (100 s) sensory and motor noise the lowest
+        ordinates carry the noises apart (2 costs 47 % on K + Kp's SE) and Ki is not
+        biased (0.00 SE, 0.94): keep 0 there. Give the same to
+        :func:`~.whittle_bound.whittle_crlb` for the design's bound.
 
     Returns
     -------
@@ -351,7 +366,10 @@ def fit_whittle(
     width = real("bin_width", bin_width, minimum=0)
     fband = _band(fs, const["lowpass"], band)
     tp = real("taper", taper, minimum=0, maximum=1)
-    f, p, inflation = _periodograms(data, fs, fband, tp, bool(difference))
+    skip = integer("skip_lowest", skip_lowest, minimum=0)
+    f, p, inflation = _periodograms(data, fs, fband, tp, bool(difference), skip)
+    if f.size == 0:
+        raise ValueError(f"no periodogram ordinate lies in the band {fband} Hz")
     f, counts, power = _bins(f, p, width)
     model = SpectrumModel(f, **const)  # const: every argument of the model but f
     diff = 4.0 * np.sin(np.pi * f / fs) ** 2 if difference else np.ones_like(f)

@@ -138,10 +138,10 @@ def _band(fs: float, lowpass, band: tuple[float, float] | None) -> tuple[float, 
     return 0.0, fs / 2 if lowpass is None else min(fs / 2, 2.0 * lowpass[0])
 
 
-def _ordinates(n: int, fs: float, band: tuple[float, float]) -> FloatArray:
-    """Frequencies f_j = j fs / n, 0 < j < n / 2, inside the band (the differenced length)."""
+def _ordinates(n: int, fs: float, band: tuple[float, float], skip: int = 0) -> FloatArray:
+    """Frequencies f_j = j fs / n, skip < j < n / 2, inside the band (the differenced length)."""
     f = np.arange(1, (n - 1) // 2 + 1) * fs / n
-    return f[(f > band[0]) & (f <= band[1])]
+    return f[(f > band[0]) & (f <= band[1]) & (np.arange(f.size) >= skip)]
 
 
 def _setup(fs, body, noise_taus, lowpass, filter_rate, n_alias, derivative_n, free, max_rel,
@@ -177,6 +177,7 @@ def whittle_crlb(
     derivative_n: float = np.inf,
     max_relative_se: float = 0.3,
     channel: str = "lean",
+    skip_lowest: int = 0,
 ) -> WhittleBound:
     """Return the Cramer-Rao bound of a design: trials of given durations, no data.
 
@@ -206,6 +207,9 @@ def whittle_crlb(
     channel : {"lean", "torque"}, default "lean"
         The recorded channel (:func:`~.whittle_spectrum.sway_spectrum`): the lean, or the
         ankle torque (N m, m g COP), whose ``params['sd_sensor']`` is in N m.
+    skip_lowest : int, default 0
+        The lowest ordinates of each trial left out, as
+        :func:`~.whittle.fit_whittle`'s.
 
     Returns
     -------
@@ -234,12 +238,13 @@ def whittle_crlb(
     if durations.min() < MIN_DURATION:
         raise ValueError(f"every value of durations must be >= {MIN_DURATION} s")
     reps = integer("n_trials", n_trials, minimum=1)
+    skip = integer("skip_lowest", skip_lowest, minimum=0)
     for name in free:
         if name in LOG_PARAMETERS and values[name] <= 0:
             raise ValueError(f"params['{name}'] must be > 0 to be free (fitted as its log)")
     fband = _band(const["fs"], const["lowpass"], band)
     f, counts = np.unique(
-        np.concatenate([_ordinates(int(round(t * const["fs"])) - 1, const["fs"], fband)
+        np.concatenate([_ordinates(int(round(t * const["fs"])) - 1, const["fs"], fband, skip)
                         for t in durations]), return_counts=True)  # fmt: skip
     model = SpectrumModel(f, **const)  # const: every argument of the model but f
     problem = _Problem(values, free)
