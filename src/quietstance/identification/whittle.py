@@ -25,7 +25,9 @@ and its expected (Fisher) information is, per ordinate (one-sided, so the "1/2 s
 
     F_ij = sum_trials sum_j d log S(f_j)/d theta_i  d log S(f_j)/d theta_j
 
-with the derivatives of log S by central differences of the model (never of the data):
+with the derivatives of log S in closed form (of the model, never of the data:
+:meth:`.SpectrumModel.spectrum_and_gradient`); the likelihood's gradient,
+sum_j (1 - I_j / S_D(f_j)) d log S(f_j) / d theta, uses the same derivatives:
 the same F at a design's frequencies gives its Cramer-Rao bound without data
 (:func:`.whittle_bound.whittle_crlb`). The fit divides the information by the taper's
 variance inflation n sum w^4 / (sum w^2)^2 (1.12 at 0.2). For speed the fit pools the
@@ -64,7 +66,13 @@ from .whittle_bound import (
     _Problem,
     _setup,
 )
-from .whittle_spectrum import LOG_PARAMETERS, PARAMETERS, SpectrumModel, check_parameters
+from .whittle_spectrum import (
+    LOG_PARAMETERS,
+    PARAMETERS,
+    SpectrumModel,
+    check_parameters,
+    whittle_score,
+)
 
 __all__ = ["DEFAULT_BOUNDS", "DEFAULT_START", "TORQUE_SENSOR", "WhittleFit", "fit_whittle"]
 
@@ -90,7 +98,15 @@ _SCALE = dict(k=100.0, b=10.0, kp=100.0, ki=100.0, kd=10.0, tau=0.01, inv_omega_
 _OPTIONS = {"ftol": 1e-13, "gtol": 1e-6, "maxiter": 2000}
 """L-BFGS-B's tolerances: -l is of order the ordinates' count (10^5), and its ridges (the
 K-Kp and B-Kd splits) are flat: the default relative ftol (2e-9, 10^-3 in -l) stops
-there before the optimum, start-dependent by several SEs."""
+there before the optimum, start-dependent by several SEs. Even at 1e-13 it may stop
+short on them (by up to 0.1 SE, or on a plateau hundreds below the optimum): each start
+ends with Fisher scoring (:func:`_polish`)."""
+
+_POLISH_TOL = 1e-6
+"""The Fisher scoring's stop: predicted decrease of -l (a step of 1.4e-3 SEs)."""
+
+_POLISH_STALL = 1e-4
+"""The Fisher scoring also stops after a damped step that gained less than this in -l."""
 
 _Z = 1.959963984540054  # the normal's 97.5 % quantile
 
@@ -162,11 +178,14 @@ class WhittleFit:
         return pd.DataFrame(rows)
 
 
-def _periodograms(thetas: list[FloatArray], fs: float, band, taper: float, difference: bool):
+def _periodograms(
+    thetas: list[FloatArray], fs: float, band, taper: float, difference: bool, skip: int = 0
+):
     """Return the ordinates in the band, the periodogram and the taper's inflation.
 
-    The tapered periodogram of each trial (differenced if asked); the inflation is
-    n sum w^4 / (sum w^2)^2, the mean over the trials.
+    The tapered periodogram of each trial (differenced if asked), its lowest ``skip``
+    ordinates left out; the inflation is n sum w^4 / (sum w^2)^2, the mean over the
+    trials.
     """
     fr, pr, inflation = [], [], []
     for x in thetas:
@@ -174,7 +193,7 @@ def _periodograms(thetas: list[FloatArray], fs: float, band, taper: float, diffe
         n = dx.size
         w = tukey(n, taper) if taper > 0 else np.ones(n)
         f = np.arange(1, (n - 1) // 2 + 1) * fs / n
-        ok = (f > band[0]) & (f <= band[1])
+        ok = (f > band[0]) & (f <= band[1]) & (np.arange(f.size) >= skip)
         spec = 2.0 * np.abs(np.fft.rfft(w * (dx - dx.mean()))[1 : (n - 1) // 2 + 1]) ** 2
         fr.append(f[ok])
         pr.append(spec[ok] / (fs * np.sum(w * w)))
@@ -214,6 +233,7 @@ def fit_whittle(
     max_relative_se: float = 0.3,
     seed: int = 0,
     channel: str = "lean",
+    skip_lowest: int = 0,
 ) -> WhittleFit:
     """Fit the loop's gains, delay, NMS filter and noise levels to sway trials by Whittle.
 
@@ -221,8 +241,11 @@ def fit_whittle(
     (:func:`scipy.optimize.minimize`) on the free parameters, the SDs as logarithms,
     from ``n_starts`` starts: ``start`` first, then draws uniform within ``bounds`` (the
     SDs log-uniform), seeded. At each start the noise SDs are rescaled together to the
-    data's power. SEs and intervals come from the Whittle information at the best
-    estimate (:class:`WhittleBound`).
+    data's power; each start's end is refined by Fisher scoring (Newton steps with the
+    expected information, within the bounds), which L-BFGS-B's stop on the loop's flat
+    ridges needs. The likelihood's gradient and information are in closed form
+    (:meth:`~.whittle_spectrum.SpectrumModel.spectrum_and_gradient`). SEs and intervals
+    come from the Whittle information at the best estimate (:class:`WhittleBound`).
 
     Parameters
     ----------
@@ -267,6 +290,17 @@ def fit_whittle(
         spectrum is |m g h + I (2 pi f)^2|^2 times the lean's before the filter and the
         sampling, and its ``sd_sensor`` is in N m (start and bounds
         :data:`TORQUE_SENSOR` unless given).
+    skip_lowest : int, default 0
+        The lowest ordinates of each trial left out (f_j, j = 1..skip_lowest). The
+        tapered, mean-removed periodogram's first ordinates are biased where the
+        spectrum rises steeply from 0 (the integral action's dip, S ~ f^2): their
+        expectation is S smoothed by the taper's window, above S(f_j). Under white
+        torque noise (5 x 300 s, the default taper) that biases Ki by -0.5 SE and its
+        95 % intervals cover 0.91; 1 gives -0.13 SE (0.945) and 2 -0.05 SE (0.95), at
+        5 and 8 % on Ki's SE. Under slow (100 s) sensory and motor noise the lowest
+        ordinates carry the noises apart (2 costs 47 % on K + Kp's SE) and Ki is not
+        biased (0.00 SE, 0.94): keep 0 there. Give the same to
+        :func:`~.whittle_bound.whittle_crlb` for the design's bound.
 
     Returns
     -------
@@ -304,8 +338,15 @@ def fit_whittle(
     const, free, max_rel = _setup(fs, body, noise_taus, lowpass, filter_rate, n_alias,
                                   derivative_n, free, max_relative_se, channel)  # fmt: skip
     fs = const["fs"]
-    data = trials("thetas", thetas, min_samples=int(np.ceil(MIN_DURATION * fs)))
+    data = trials("thetas", thetas)
+    need = int(np.ceil(MIN_DURATION * fs - 1e-9))
     for i, x in enumerate(data):
+        if x.size < need:
+            raise ValueError(
+                f"thetas[{i}] has {x.size} samples ({x.size / fs:g} s at {fs:g} Hz); "
+                f"fit_whittle needs at least {need} (MIN_DURATION = {MIN_DURATION:g} s: the "
+                "periodogram must resolve the sway below 1 Hz)"
+            )
         if np.ptp(x) == 0:
             raise ValueError(f"thetas[{i}] is constant: no sway to fit")
     lim = dict(DEFAULT_BOUNDS)
@@ -325,7 +366,10 @@ def fit_whittle(
     width = real("bin_width", bin_width, minimum=0)
     fband = _band(fs, const["lowpass"], band)
     tp = real("taper", taper, minimum=0, maximum=1)
-    f, p, inflation = _periodograms(data, fs, fband, tp, bool(difference))
+    skip = integer("skip_lowest", skip_lowest, minimum=0)
+    f, p, inflation = _periodograms(data, fs, fband, tp, bool(difference), skip)
+    if f.size == 0:
+        raise ValueError(f"no periodogram ordinate lies in the band {fband} Hz")
     f, counts, power = _bins(f, p, width)
     model = SpectrumModel(f, **const)  # const: every argument of the model but f
     diff = 4.0 * np.sin(np.pi * f / fs) ** 2 if difference else np.ones_like(f)
@@ -334,21 +378,23 @@ def fit_whittle(
     total = counts.sum()
 
     sc = np.array([1.0 if problem.log[i] else _SCALE[n] for i, n in enumerate(free)])
-    steps = 1e-6 * sc
 
     def nll(z: FloatArray) -> tuple[float, FloatArray]:
         """-l and its gradient, sum_b (c_b - I_b / S_D) d log S / dz, in scaled z = x / sc."""
-        x = z * sc
-        s = model.spectrum(problem.full(x))
-        if not np.all(np.isfinite(s)) or np.any(s <= 0):
-            return 1e30, np.zeros_like(z)
-        weight = counts - power / (s * diff)
-        grad = np.empty(z.size)
-        for i in range(z.size):
-            xh = x.copy()
-            xh[i] += steps[i]
-            grad[i] = weight @ np.log(model.spectrum(problem.full(xh)) / s) / steps[i]
-        return float(np.sum(counts * np.log(s * diff) + power / (s * diff))), grad * sc
+        value, grad, _ = scored(z * sc)
+        return value, grad * sc
+
+    base = np.array([problem.values[n] for n in PARAMETERS])
+    which = np.array([PARAMETERS.index(n) for n in free], dtype=np.int64)
+    logs = which[problem.log]
+
+    def scored(x: FloatArray, info: bool = False):
+        """-l, its gradient and (with ``info``) its expected Hessian F, at x."""
+        theta = base.copy()
+        theta[which] = x
+        theta[logs] = np.exp(theta[logs])
+        s, ds = model.evaluate(theta, which)
+        return whittle_score(s, ds, counts, power, diff, info)
 
     zlo = problem.vector({n: lim[n][0] for n in free})
     zhi = problem.vector({n: lim[n][1] for n in free})
@@ -359,7 +405,7 @@ def fit_whittle(
         x0 = _rescaled(model, problem, x0, level, fixed_values, zlo, zhi)
         res = minimize(nll, x0 / sc, jac=True, method="L-BFGS-B", options=_OPTIONS,
                        bounds=list(zip(zlo / sc, zhi / sc, strict=True)))  # fmt: skip
-        res.x = res.x * sc
+        res.x, res.fun = _polish(scored, res.x * sc, res.fun, zlo, zhi)
         runs.append((res, x0))
     best, _ = min(runs, key=lambda r: r[0].fun)
     values = problem.full(best.x)
@@ -369,7 +415,8 @@ def fit_whittle(
     for q, s in bnd.se.items():
         if q in LOG_PARAMETERS:
             r = bnd.relative_se[q]
-            ci[q] = (bnd.values[q] * np.exp(-_Z * r), bnd.values[q] * np.exp(_Z * r))
+            with np.errstate(over="ignore"):  # an SD the data do not bound: (0, inf)
+                ci[q] = (bnd.values[q] * np.exp(-_Z * r), bnd.values[q] * np.exp(_Z * r))
         else:
             ci[q] = (bnd.values[q] - _Z * s, bnd.values[q] + _Z * s)
     edge = np.isclose(best.x, zlo, rtol=0, atol=1e-6 * (zhi - zlo)) | np.isclose(
@@ -382,6 +429,63 @@ def fit_whittle(
     return WhittleFit(dict(bnd.values), bnd, ci, -float(best.fun), starts,
                       bool(best.success), tuple(n for n, e in zip(free, edge, strict=True)
                                                 if e))  # fmt: skip
+
+
+def _polish(scored, x, value, lo, hi, tol=_POLISH_TOL, max_iter=50):
+    """Fisher scoring from L-BFGS-B's end x: Newton steps with the expected Hessian F.
+
+    L-BFGS-B stops on the loop's flat ridges (K against Kp, B against Kd), where -l
+    changes little per step; F, the Whittle likelihood's curvature in expectation,
+    steps along them. Each step solves F d = -grad on the parameters not held at a
+    bound (those at a bound whose gradient points out), goes at most to the first bound
+    it meets (which is then held), halves until -l decreases (Armijo), and the scoring
+    stops when the predicted decrease grad' d / 2 is below ``tol`` (in -l: a step of
+    sqrt(2 tol) SEs), or after a halved step that gained less than ``_POLISH_STALL``
+    (far from an optimum, where F is a poor model of the curvature).
+    """
+    value, grad, info = scored(x, True)
+    for _ in range(max_iter):
+        held = ((x <= lo) & (grad > 0)) | ((x >= hi) & (grad < 0))
+        for _ in range(x.size + 1):  # each pass holds one more parameter, or stops
+            move = ~held
+            if not move.any():
+                return x, value
+            scale = np.sqrt(np.diag(info)[move])
+            if np.any(scale == 0):
+                return x, value
+            sub = info[np.ix_(move, move)] / np.outer(scale, scale)
+            step = np.zeros_like(x)
+            step[move] = -np.linalg.lstsq(sub, grad[move] / scale, rcond=1e-12)[0] / scale
+            room = np.where(step > 0, hi - x, np.where(step < 0, lo - x, np.inf))
+            with np.errstate(divide="ignore", invalid="ignore"):
+                reach = np.where(step != 0, room / step, np.inf)
+            blocked = move & (reach <= 0)
+            if not blocked.any():
+                break
+            held |= blocked
+        else:
+            return x, value
+        predicted = -float(grad @ step)
+        if predicted / 2 < tol:
+            break
+        first = int(np.argmin(reach))
+        alpha = min(1.0, float(reach[first]))
+        for halvings in range(30):
+            trial = np.clip(x + alpha * step, lo, hi)
+            if halvings == 0 and alpha == reach[first]:
+                trial[first] = hi[first] if step[first] > 0 else lo[first]
+            new = scored(trial)[0]
+            if new <= value - 1e-4 * alpha * predicted:
+                break
+            alpha /= 2
+        else:
+            break
+        stalled = halvings > 0 and value - new < _POLISH_STALL
+        x = trial
+        value, grad, info = scored(x, True)
+        if stalled:  # F is no model of -l here: leave L-BFGS-B's end, bettered
+            break
+    return x, value
 
 
 def _rescaled(model, problem, x0, level, fixed_values, zlo, zhi) -> FloatArray:
