@@ -103,6 +103,9 @@ VALUE_EDITS = {
     # a (low, high) pair within [0, 1]: the generic edits (the high end x 1.1 or x 0.9)
     # leave it above 1 or below its low end
     "identification.ml.targets.coverage": [[0.9, 0.97]],
+    # a reading added to the per-trial fits must be a pooled one too (the small config
+    # fits one): no per-trial fit
+    "identification.realdata_ml.trial_readings": [[]],
 }
 
 

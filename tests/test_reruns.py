@@ -184,7 +184,10 @@ def test_every_leaf_key_reruns_exactly_the_rules_that_read_it(small_run, base, t
     (small_run / "key_walk.txt").write_text("\n".join(lines) + "\n")
     # the cases: one rule (and what reads its tables) for a key one rule reads
     assert report["identification.min_group_size"][0] == {"identification_synthetic_summarise"}
-    assert report["identification.references"][0] == {"identification_realdata_plot"}
+    assert report["identification.references"][0] == {
+        "identification_realdata_plot",
+        "identification_realdata_ml_plot",
+    }
     assert report["plot.dpi"][0] >= {"lee2021_scalar_plot_fig1", "identification_realdata_plot"}
     assert not report["lee2021.scalar.chunk_iterations"][1]  # a memory knob reruns nothing
     # and the command line agrees with the in-process dry run, on two of them

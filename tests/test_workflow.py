@@ -193,6 +193,31 @@ def test_identification_outputs_exist_and_are_sane(small_run):
     assert {"k_plus_kp_error", "coverage"} <= set(targets["target"])
 
 
+# --- (ours) the HBEDB by ML
+def test_hbedb_ml_outputs_exist_and_are_sane(small_run):
+    """The small config's three subjects, eyes open and closed on the firm surface, the
+    torque reading: each unit pooled and per trial; ICCs, vision tests, the note."""
+    ident = small_run / "results/identification"
+    assert (ident / "figures/hbedb_ml.png").read_bytes().startswith(b"\x89PNG")
+    cfg = small_config()["identification"]["realdata_ml"]
+    fits = pd.read_csv(ident / "tables/hbedb_ml.csv", dtype={"subject": str})
+    units = fits.groupby(["subject", "vision", "surface"]).ngroups
+    assert units == len(cfg["subjects"]) * len(cfg["vision"]) * len(cfg["surface"])
+    assert set(fits["subject"]) == set(cfg["subjects"]) and set(fits["signal"]) == {"torque"}
+    per_unit = fits.groupby(["subject", "vision", "surface", "fit"])["trial"].nunique()
+    assert (per_unit.xs("pooled", level="fit") == 1).all()
+    assert (per_unit.xs("trial", level="fit") == 3).all()
+    bare = fits[fits["status"] != "identified"]
+    assert bare[["ci_low", "ci_high"]].isna().all().all()
+    assert bare.loc[bare["status"] == "not identifiable", "estimate"].isna().all()
+    icc = pd.read_csv(ident / "tables/hbedb_ml_icc.csv")
+    assert set(icc["kind"]) == {"ICC(1,1)"} and (icc["status"] == "computed").any()
+    tests = pd.read_csv(ident / "tables/hbedb_ml_vision_tests.csv")
+    assert {"t", "p", "p_holm", "n_subjects"} <= set(tests.columns)
+    note = (ident / "tables/hbedb_ml_identifiable.md").read_text()
+    assert "## torque, population reading" in note and "| k+kp |" in note
+
+
 def test_the_analysis_runs_on_real_recordings_through_snakemake(small_run, tmp_path):
     data = _real_dataset(small_run, tmp_path / "lab_data")
     cfg = small_config()

@@ -54,8 +54,8 @@ set-resources:
   identification_synthetic_plot_coverage: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   identification_realdata_identify: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   identification_realdata_plot: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
-  # the HBEDB by ML: a fit job holds a quarter of the 20 units, about 2 min each
-  identification_realdata_ml_fit: {mem_mb: 750, runtime: 30, cpus_per_task: 1}
+  # the HBEDB by ML: a fit job holds a quarter of the 20 units (measured 18-32 s)
+  identification_realdata_ml_fit: {mem_mb: 750, runtime: 10, cpus_per_task: 1}
   identification_realdata_ml_summarise: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   identification_realdata_ml_plot: {mem_mb: 500, runtime: 5, cpus_per_task: 1}
   lee2021_dip_identify: {mem_mb: 1250, runtime: 5, cpus_per_task: 1}

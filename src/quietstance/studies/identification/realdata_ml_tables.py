@@ -168,7 +168,10 @@ def retest_agreement(
                     "status": "computed",
                 }
             )
-    return pd.DataFrame(rows)
+    columns = [*_KEYS, "vision", "surface", "value", "n_left_out", "kind", "mcgraw_wong",
+               "n_targets", "n_trials", "icc", "ci_low", "ci_high", "f", "df1", "df2", "p",
+               "status"]  # fmt: skip
+    return pd.DataFrame(rows).reindex(columns=columns)
 
 
 def vision_differences(table: pd.DataFrame) -> pd.DataFrame:
@@ -280,11 +283,9 @@ def vision_paired_tests(differences: pd.DataFrame) -> pd.DataFrame:
                 "status": "computed",
             }
         )
-    out = pd.DataFrame(rows)
-    if out.empty:
-        return out
-    if "p" not in out:
-        out["p"] = np.nan
+    columns = [*_KEYS, "surface", "n_subjects", "mean_difference", "sd_difference", "t", "p",
+               "status"]  # fmt: skip
+    out = pd.DataFrame(rows).reindex(columns=columns)
     out["p_holm"] = out.groupby(["signal", "reading"])["p"].transform(_holm)
     return out
 
