@@ -464,15 +464,26 @@ def test_class4_duplicated_keys_of_the_config_files_stop_a_dry_run(tmp_path):
 @pytest.mark.bad_input(
     "config",
     "A `realdata.hbedb.vision` or `surface` for which the folder has no trial files "
-    "(`vision: [Closed]` on the shipped sample, whose trials are all eyes open)",
+    "(`vision: [Closed]` on a folder of the sample's eyes-open firm trials only)",
     "stops before any job: `config keys 'realdata.hbedb.vision' ['Closed'] and "
     "'realdata.hbedb.surface' …`, with what the metadata lists (`Closed/Firm (15), "
     "Closed/Foam (15)`) and what the folder's trial files are (`Open/Firm (15)`)",
 )
 @pytest.mark.workflow
 def test_class3_a_vision_without_trial_files_stops_a_dry_run_naming_what_the_folder_has(tmp_path):
+    import shutil
+
+    import pandas as pd
+
+    # the shipped sample's metadata and its 15 eyes-open firm trials (a partial download)
+    sample, folder = REPO / "data/hbedb_sample", tmp_path / "open_firm"
+    (folder / "data").mkdir(parents=True)
+    shutil.copy(sample / "BDSinfo.txt", folder)
+    info = pd.read_csv(sample / "BDSinfo.txt", sep="\t", encoding="latin-1")
+    for trial in info.loc[(info["Vision"] == "Open") & (info["Surface"] == "Firm"), "Trial"]:
+        shutil.copy(sample / f"data/{trial}.txt.gz", folder / "data")
     config = small_config()
-    config["realdata"]["hbedb"]["vision"] = ["Closed"]
+    config["realdata"]["hbedb"].update(vision=["Closed"], source=str(folder))
     proc = snakemake(make_workdir(tmp_path, config), "-n", check=False)
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0
@@ -497,6 +508,7 @@ def test_class3_a_vision_without_trial_files_stops_a_dry_run_naming_what_the_fol
         ("masani2014_grid", "masani2014.simulation.run.chunks"),
         ("realdata_hbedb", "realdata.hbedb.chunks"),
         ("identification_subjects", "identification.chunks"),
+        ("identification_hbedb_ml", "identification.realdata_ml.chunks"),
     ],
 )
 def test_class3_every_scatter_refuses_zero_chunks(tmp_path, scatter, key):
@@ -521,6 +533,8 @@ def test_class3_every_scatter_refuses_zero_chunks(tmp_path, scatter, key):
     [
         (("realdata", "hbedb", "chunks"), "realdata_hbedb", 15),
         (("identification", "chunks"), "identification_subjects", None),
+        # the small config's 3 subjects x 2 conditions
+        (("identification", "realdata_ml", "chunks"), "identification_hbedb_ml", 6),
     ],
 )
 def test_class3_more_chunks_than_items_are_refused_naming_the_key(tmp_path, path, scatter, n_items):

@@ -566,6 +566,8 @@ def test_class6_a_trial_replaced_with_its_mtime_kept_reruns_the_hbedb_rules(tmp_
     (folder / "data/BDS00002.txt.gz").unlink()
     config = small_config()
     config["realdata"]["hbedb"].update(source="hbedb", chunks=1)
+    # the ML study's selection of the same folder: subject 1's eyes-open firm trials
+    config["identification"]["realdata_ml"].update(subjects=[], chunks=1)
     workdir = make_workdir(tmp_path, config)
     target = "results/realdata/hbedb/tables/trials.csv"
     snakemake(workdir, "-j1", target)
