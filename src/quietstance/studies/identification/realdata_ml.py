@@ -176,7 +176,8 @@ def _robust_fit(data, fs, body, signal, fixed, common, start, n_starts, seed):
     """fit_whittle, holding at zero any noise it drives to zero; (fit, fixed, error)."""
     fixed = dict(fixed)
     extra = {"channel": "torque"} if signal == "torque" else {}
-    while True:
+    error = ""
+    for _ in range(len(PARAMETERS)):  # each refit holds one more SD: bounded
         try:
             fit = fit_whittle(
                 data,
@@ -199,7 +200,9 @@ def _robust_fit(data, fs, body, signal, fixed, common, start, n_starts, seed):
                 return None, fixed, str(exc)
             for n in names:
                 fixed[n] = 0.0
+            error = str(exc)
             log.info("%s: %s driven to zero: held at zero and refitted", signal, names)
+    return None, fixed, error
 
 
 def _rows(
