@@ -1219,10 +1219,10 @@ properties:
             additionalProperties: false
             required: [max_k_plus_kp_error_pct, max_spread_to_crlb, coverage]
             properties:
-              max_k_plus_kp_error_pct: {description: "Under the cohort's coloured noise with tau and 1/wn held at the population's (every 'population' fit), ML's median |error| of K + Kp over subjects is at most this (%); issue 22: 5 (OLS and IV were at 28-31 % there).", type: number, exclusiveMinimum: 0, default: 5.0}
-              max_spread_to_crlb: {description: "Where the bound's median relative SE is at most max_relative_se, ML's error spread over subjects, SD(estimate - true) / RMS(bound's SE), is at most this; issue 22: 1.5.", type: number, exclusiveMinimum: 0, default: 1.5}
+              max_k_plus_kp_error_pct: {description: "Under the cohort's coloured noise with tau and 1/wn held at the population's (every 'population' fit), ML's median |error| of K + Kp over subjects is at most this (%); issue 22: 5 (OLS and IV were at 28-31 % there); not from the paper (a target of this project).", type: number, exclusiveMinimum: 0, default: 5.0}
+              max_spread_to_crlb: {description: "Where the bound's median relative SE is at most max_relative_se, ML's error spread over subjects, SD(estimate - true) / RMS(bound's SE), is at most this; issue 22: 1.5; not from the paper (a target of this project).", type: number, exclusiveMinimum: 0, default: 1.5}
               coverage:
-                description: "There too, the share of subjects whose 95 % interval holds the truth lies in [low, high]; issue 22: 0.90-0.98."
+                description: "There too, the share of subjects whose 95 % interval holds the truth lies in [low, high]; issue 22: 0.90-0.98; not from the paper (a target of this project)."
                 type: array
                 minItems: 2
                 maxItems: 2
