@@ -666,6 +666,14 @@
   paper_value: "<= 1.5"
   ours: {table: results/identification/tables/ml_summary.csv, select: {identifiable: true}, column: spread_to_crlb, reduce: max}
   criterion: {below: 1.5}
+  reason: "met in every calibration cell (tau and 1/wn held at the truth, the true body: next claim); the population fits hold 1/wn at 0.1 s (the subjects' SD 0.01 s) and take the anthropometric body, which biases the white design's torque-noise level and K + Kp by several of their tiny bounds: misspecification, not the estimator"
+- id: ident_ml_spread_within_bound_calibration
+  paper: Identification (ours)
+  where: issue 22, point 4
+  statement: "the same largest spread-to-bound ratio over the calibration fits only (5 x 300 s, tau and 1/wn held at each subject's own, the true body)"
+  paper_value: "<= 1.5"
+  ours: {table: results/identification/tables/ml_summary.csv, select: {identifiable: true, hold: truth}, column: spread_to_crlb, reduce: max}
+  criterion: {below: 1.5}
 - id: ident_ml_coverage_low
   paper: Identification (ours)
   where: issue 22, point 4
@@ -673,6 +681,7 @@
   paper_value: ">= 0.90"
   ours: {table: results/identification/tables/ml_summary.csv, select: {identifiable: true}, column: coverage, reduce: min}
   criterion: {above: 0.90}
+  reason: "the population fits' held 1/wn and anthropometric body bias the white design's torque-noise level (bound 0.5 %) and K + Kp (1.1 %): their intervals then miss the truth; the calibration fits cover 0.90 or more"
 - id: ident_ml_coverage_high
   paper: Identification (ours)
   where: issue 22, point 4
@@ -680,3 +689,4 @@
   paper_value: "<= 0.98"
   ours: {table: results/identification/tables/ml_summary.csv, select: {identifiable: true}, column: coverage, reduce: max}
   criterion: {below: 0.98}
+  reason: "over-coverage (1.00) where the fit beats the bound (spread 0.3-0.75 of it): the Cramer-Rao bound is an unconstrained estimator's, and the fit keeps B and Kp >= 0, which binds in most fits"
