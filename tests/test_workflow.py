@@ -492,6 +492,7 @@ def test_nothing_to_do_after_a_full_run(small_run):
                 "identification_synthetic_plot_scatter",
                 "identification_synthetic_plot_groups",
                 "identification_synthetic_ml_summarise",
+                "identification_synthetic_ml_targets",
                 "identification_synthetic_plot_ml_errors",
                 "identification_synthetic_plot_coverage",
                 "claims_judge",  # it judges the ML fit's targets

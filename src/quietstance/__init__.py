@@ -64,10 +64,10 @@ Simulation (:mod:`quietstance.simulation`)
 .. autosummary::
 
    simulation.kernel.QUANTITIES           -- simulated quantities and SI units
-   simulation.kernel.SystemCoefficients   -- one system's discrete coefficients
-   simulation.kernel.NoiseInputs          -- one system's unit noises
-   simulation.kernel.RunSettings          -- what a batch's runs share
-   simulation.kernel.Accumulators         -- the sums the kernel accumulates
+   simulation.kernel_inputs.SystemCoefficients  -- one system's discrete coefficients
+   simulation.kernel_inputs.NoiseInputs         -- one system's unit noises
+   simulation.kernel_inputs.RunSettings         -- what a batch's runs share
+   simulation.kernel_inputs.Accumulators        -- the sums the kernel accumulates
    simulation.kernel.discretised_loop     -- the loop's exact ZOH matrices
    simulation.kernel.run_system           -- the compiled loop of one system
    simulation.noise.SOURCES               -- the three noise sources

@@ -66,13 +66,8 @@ from .whittle_bound import (
     _Problem,
     _setup,
 )
-from .whittle_spectrum import (
-    LOG_PARAMETERS,
-    PARAMETERS,
-    SpectrumModel,
-    check_parameters,
-    whittle_score,
-)
+from .whittle_score import whittle_score
+from .whittle_spectrum import LOG_PARAMETERS, PARAMETERS, SpectrumModel, check_parameters
 
 __all__ = ["DEFAULT_BOUNDS", "DEFAULT_START", "TORQUE_SENSOR", "WhittleFit", "fit_whittle"]
 

@@ -39,16 +39,8 @@ from .._checks import array, integer, real
 from ..models.neuromuscular import nms_discrete
 from ..posturography import Differentiator
 from ..rng import make_rng
-from .kernel import (
-    N_RAW,
-    QUANTITIES,
-    Accumulators,
-    NoiseInputs,
-    RunSettings,
-    SystemCoefficients,
-    discretised_loop,
-    run_system,
-)
+from .kernel import N_RAW, QUANTITIES, discretised_loop, run_system
+from .kernel_inputs import Accumulators, NoiseInputs, RunSettings, SystemCoefficients
 from .noise import ou_innovations
 from .systems import BatchSystems
 

@@ -80,9 +80,14 @@ def empty_selection(db: HBEDBFolder, group_column: str = "AgeGroup") -> str | No
     >>> sample = pathlib.Path(quietstance.__file__).parents[2] / "data/hbedb_sample"
     >>> empty_selection(open_hbedb(sample)) is None
     True
-    >>> print(empty_selection(open_hbedb(sample, vision=["Closed"])))
+    >>> import shutil, tempfile
+    >>> part = pathlib.Path(tempfile.mkdtemp())  # the metadata and one eyes-open trial
+    >>> _ = shutil.copy(sample / "BDSinfo.txt", part)
+    >>> _ = shutil.copytree(sample / "data", part / "data",
+    ...                     ignore=lambda d, names: [n for n in names if n != "BDS00001.txt.gz"])
+    >>> print(empty_selection(open_hbedb(part, vision=["Closed"])))
     no trial file of the selected conditions: the metadata lists Closed/Firm (15), \
-Closed/Foam (15), Open/Firm (15), Open/Foam (15); the folder's trial files are Open/Firm (15)
+Closed/Foam (15), Open/Firm (15), Open/Foam (15); the folder's trial files are Open/Firm (1)
     """
     if len(db.trials):
         return None
