@@ -57,15 +57,13 @@ BODIES = ("truth", "anthropometric")
 STUDY_NAMES = {"k+kp": "k_plus_kp", "b+kd": "b_plus_kd"}
 """The Whittle fit's combinations under the study's names (:data:`.fits.QUANTITIES`)."""
 
+FIT_KEYS = ["design", "fit", "n_trials", "duration_s", "hold", "body"]
+"""The columns that name one fit of one design (the summaries' keys)."""
+
 ML_COLUMNS = [
     "id",
     "group",
-    "design",
-    "fit",
-    "n_trials",
-    "duration_s",
-    "hold",
-    "body",
+    *FIT_KEYS,
     "laser_sd_m",
     "quantity",
     "estimate",

@@ -13,6 +13,7 @@ import pandas as pd
 from scipy.stats import binomtest
 
 from ..._checks import array, frame, real
+from .ml import FIT_KEYS
 from .tables import KEYS
 
 __all__ = ["ML_ORDER", "ml_summary", "ml_targets"]
@@ -139,12 +140,7 @@ def ml_summary(
     """
     columns = [
         "id",
-        "design",
-        "fit",
-        "n_trials",
-        "duration_s",
-        "hold",
-        "body",
+        *FIT_KEYS,
         "quantity",
         "estimate",
         "true",
@@ -201,12 +197,7 @@ def ml_summary(
         rows.append(row | stats | {"identifiable": ok, "verdict": verdict})
     out = pd.DataFrame(rows)
     lead = [
-        "design",
-        "fit",
-        "n_trials",
-        "duration_s",
-        "hold",
-        "body",
+        *FIT_KEYS,
         "quantity",
         "n_subjects",
         "n_fitted",
