@@ -61,7 +61,8 @@ def _command(x, dx, p):
 
 @njit(cache=False)
 def _rk4(n_steps, n_delay, h, p, dist, motor, sensory):
-    """Integrate; return theta and the ankle torque T at every step.
+    """Integrate; return theta, the ankle torque T just after each step (its disturbance
+    held from there) and T just before it (the previous step's disturbance).
 
     The command's derivative jumps where the disturbance does (theta'' does): each
     step's interpolation uses the right derivative at its start and the left one at
@@ -69,6 +70,7 @@ def _rk4(n_steps, n_delay, h, p, dist, motor, sensory):
     """
     theta = np.empty(n_steps)
     torque = np.empty(n_steps)
+    before = np.empty(n_steps)  # T(t_j-): the first step's, at rest, is its own T(t_0+)
     u_hist = np.zeros(n_steps + 1)  # u at step j (the loop starts at rest: u = 0 before)
     du_right = np.zeros(n_steps + 1)  # du/dt just after step j (that step's disturbance)
     du_left = np.zeros(n_steps + 1)  # du/dt just before step j (the previous step's)
@@ -88,6 +90,8 @@ def _rk4(n_steps, n_delay, h, p, dist, motor, sensory):
         if j == 0:
             u_hist[0], du_right[0] = _command(x, k1, p)
         theta[j], torque[j] = x[0], tq
+        if j == 0:
+            before[0] = tq
         k2, _ = _deriv(x + 0.5 * h * k1, u_half, d, p, m, s1)
         k3, _ = _deriv(x + 0.5 * h * k2, u_half, d, p, m, s1)
         k4, _ = _deriv(x + h * k3, u1, d, p, m, s1)
@@ -100,11 +104,13 @@ def _rk4(n_steps, n_delay, h, p, dist, motor, sensory):
         d_next = dist[j + 1] if j + 1 < n_steps else d
         m_next = motor[j + 1] if j + 1 < n_steps else m
         s_next = sensory[j + 1 - n_delay] if j + 1 >= n_delay and j + 1 < n_steps else s1
-        dx_left, _ = _deriv(x, u_next_del, d, p, m, s1)
+        dx_left, tq_left = _deriv(x, u_next_del, d, p, m, s1)
+        if j + 1 < n_steps:
+            before[j + 1] = tq_left
         dx_right, _ = _deriv(x, u_next_del, d_next, p, m_next, s_next)
         u_hist[j + 1], du_left[j + 1] = _command(x, dx_left, p)
         _, du_right[j + 1] = _command(x, dx_right, p)
-    return theta, torque
+    return theta, torque, before
 
 
 def _ou(rng, n, h, sd, tc):
@@ -136,6 +142,7 @@ def simulate_lab(
     ou_motor: tuple[float, float] | None = None,
     ou_torque: tuple[float, float] | None = None,
     ou_sensory: tuple[float, float] | None = None,
+    torque_sample: str = "after",
 ) -> tuple[np.ndarray, np.ndarray]:
     """Return (theta in rad, torque in N m) recorded at ``fs`` after the lab's filter.
 
@@ -153,7 +160,13 @@ def simulate_lab(
     the ankle torque (with the white disturbance; set ``disturbance_psd`` 0 to drop it).
     ``ou_sensory`` (SD in rad, time constant in s) adds the sensory noise n1 to the lean
     the controller sees (the module doc: PID acts on theta + n1, delayed, then NMS).
+    ``torque_sample`` "after" records the whole torque at each step's start with that
+    step's disturbance (its right limit): the held d then leads theta by h / 2, a phase
+    of pi f h that a fit of lean and torque together reads as sensor noise; "mean" records
+    the mean of its limits on either side (d centred on the sample), consistent with
+    theta to O((f h)^2).
     """
+    assert torque_sample in ("after", "mean")
     body = body or AVERAGE
     gains = gains or MASANI
     n_delay = tau / h
@@ -186,9 +199,11 @@ def simulate_lab(
     sensory = np.zeros(n_keep)
     if ou_sensory is not None:
         sensory = _ou(rng, n_keep, h, *ou_sensory)
-    theta, torque = _rk4(n_keep, int(round(n_delay)), h, p, dist, motor, sensory)
+    theta, torque, before = _rk4(n_keep, int(round(n_delay)), h, p, dist, motor, sensory)
     if not measured_disturbance:
         torque = torque - dist
+    elif torque_sample == "mean":  # the piecewise-constant d sampled without a half-step lag
+        torque = 0.5 * (torque + before)
     if lowpass_hz is not None:
         sos = butter(order, lowpass_hz, fs=1.0 / h, output="sos")
         filt = sosfiltfilt if zero_phase else sosfilt

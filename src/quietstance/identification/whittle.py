@@ -52,7 +52,6 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import minimize
 from scipy.signal.windows import tukey
 
 from .._checks import integer, real, trials
@@ -60,13 +59,12 @@ from .whittle_bound import (
     MIN_DURATION,
     WhittleBound,
     _band,
-    _bound,
     _information,
-    _inverse,
     _Problem,
     _setup,
 )
 from .whittle_score import whittle_score
+from .whittle_search import limits, result, search
 from .whittle_spectrum import LOG_PARAMETERS, PARAMETERS, SpectrumModel, check_parameters
 
 __all__ = ["DEFAULT_BOUNDS", "DEFAULT_START", "TORQUE_SENSOR", "WhittleFit", "fit_whittle"]
@@ -86,24 +84,6 @@ DEFAULT_BOUNDS = dict(k=(0.0, 3000.0), b=(0.0, 500.0), kp=(0.0, 2000.0), ki=(0.0
 TORQUE_SENSOR = dict(start=0.05, bounds=(1e-6, 1e3))
 """The torque channel's ``sd_sensor`` (N m per sample): its first start (0.1 mm of COP
 times m g of 50 kg, about 0.05 N m) and its bounds, in place of the lean's (rad)."""
-
-_SCALE = dict(k=100.0, b=10.0, kp=100.0, ki=100.0, kd=10.0, tau=0.01, inv_omega_n=0.01)
-"""The optimiser's unit of each linear parameter (the SDs are fitted as logarithms)."""
-
-_OPTIONS = {"ftol": 1e-13, "gtol": 1e-6, "maxiter": 2000}
-"""L-BFGS-B's tolerances: -l is of order the ordinates' count (10^5), and its ridges (the
-K-Kp and B-Kd splits) are flat: the default relative ftol (2e-9, 10^-3 in -l) stops
-there before the optimum, start-dependent by several SEs. Even at 1e-13 it may stop
-short on them (by up to 0.1 SE, or on a plateau hundreds below the optimum): each start
-ends with Fisher scoring (:func:`_polish`)."""
-
-_POLISH_TOL = 1e-6
-"""The Fisher scoring's stop: predicted decrease of -l (a step of 1.4e-3 SEs)."""
-
-_POLISH_STALL = 1e-4
-"""The Fisher scoring also stops after a damped step that gained less than this in -l."""
-
-_Z = 1.959963984540054  # the normal's 97.5 % quantile
 
 
 @dataclass(frozen=True)
@@ -314,6 +294,7 @@ def fit_whittle(
     --------
     quietstance.identification.whittle_bound.whittle_crlb : the bound of a design, no data.
     quietstance.identification.controller.fit_delayed_pid : regression from lean and torque.
+    quietstance.identification.whittle_joint.fit_whittle_joint : lean and torque together.
 
     Examples
     --------
@@ -350,16 +331,8 @@ def fit_whittle(
     first = dict(DEFAULT_START)
     if const["channel"] == "torque":
         lim["sd_sensor"], first["sd_sensor"] = TORQUE_SENSOR["bounds"], TORQUE_SENSOR["start"]
-    for k, v in (bounds or {}).items():
-        if k not in PARAMETERS:
-            raise ValueError(f"bounds has an unknown parameter {k!r}")
-        lim[k] = tuple(real(f"bounds['{k}'][{i}]", b, minimum=0) for i, b in enumerate(v))
-        if len(lim[k]) != 2 or not lim[k][0] < lim[k][1]:
-            raise ValueError(f"bounds['{k}'] must be (low, high) with low < high; got {v!r}")
     first.update(check_parameters("start", start or {}, complete=False))
-    for n in free:
-        if not lim[n][0] <= first[n] <= lim[n][1]:
-            raise ValueError(f"start['{n}'] = {first[n]:g} lies outside bounds {lim[n]}")
+    limits(lim, first, free, bounds, PARAMETERS)
     width = real("bin_width", bin_width, minimum=0)
     fband = _band(fs, const["lowpass"], band)
     tp = real("taper", taper, minimum=0, maximum=1)
@@ -372,15 +345,6 @@ def fit_whittle(
     diff = 4.0 * np.sin(np.pi * f / fs) ** 2 if difference else np.ones_like(f)
     level = power / (counts * diff)  # the lean's own periodogram, per bin
     problem = _Problem({**first, **fixed_values}, free)
-    total = counts.sum()
-
-    sc = np.array([1.0 if problem.log[i] else _SCALE[n] for i, n in enumerate(free)])
-
-    def nll(z: FloatArray) -> tuple[float, FloatArray]:
-        """-l and its gradient, sum_b (c_b - I_b / S_D) d log S / dz, in scaled z = x / sc."""
-        value, grad, _ = scored(z * sc)
-        return value, grad * sc
-
     base = np.array([problem.values[n] for n in PARAMETERS])
     which = np.array([PARAMETERS.index(n) for n in free], dtype=np.int64)
     logs = which[problem.log]
@@ -395,96 +359,14 @@ def fit_whittle(
 
     zlo = problem.vector({n: lim[n][0] for n in free})
     zhi = problem.vector({n: lim[n][1] for n in free})
-    rng = np.random.default_rng(integer("seed", seed, minimum=0))
-    runs = []
-    for j in range(integer("n_starts", n_starts, minimum=1)):
-        x0 = problem.vector(first) if j == 0 else rng.uniform(zlo, zhi)
-        x0 = _rescaled(model, problem, x0, level, fixed_values, zlo, zhi)
-        res = minimize(nll, x0 / sc, jac=True, method="L-BFGS-B", options=_OPTIONS,
-                       bounds=list(zip(zlo / sc, zhi / sc, strict=True)))  # fmt: skip
-        res.x, res.fun = _polish(scored, res.x * sc, res.fun, zlo, zhi)
-        runs.append((res, x0))
-    best, _ = min(runs, key=lambda r: r[0].fun)
-    values = problem.full(best.x)
-    info = _information(model, problem, best.x, counts) / inflation
-    bnd = _bound(values, free, _inverse(info, free), max_rel, int(total))
-    ci = {}
-    for q, s in bnd.se.items():
-        if q in LOG_PARAMETERS:
-            r = bnd.relative_se[q]
-            with np.errstate(over="ignore"):  # an SD the data do not bound: (0, inf)
-                ci[q] = (bnd.values[q] * np.exp(-_Z * r), bnd.values[q] * np.exp(_Z * r))
-        else:
-            ci[q] = (bnd.values[q] - _Z * s, bnd.values[q] + _Z * s)
-    edge = np.isclose(best.x, zlo, rtol=0, atol=1e-6 * (zhi - zlo)) | np.isclose(
-        best.x, zhi, rtol=0, atol=1e-6 * (zhi - zlo))  # fmt: skip
-    starts = tuple(
-        {"start": problem.full(x0), "log_likelihood": -float(r.fun),
-         "converged": bool(r.success), "message": str(r.message)}
-        for r, x0 in runs
-    )  # fmt: skip
-    at = tuple(n for n, e in zip(free, edge, strict=True) if e)
-    return WhittleFit(dict(bnd.values), bnd, ci, -float(best.fun), starts, bool(best.success), at)
+    runs = search(scored, problem, first, zlo, zhi, n_starts, seed,
+                  lambda x0: _rescaled(model, problem, x0, level, zlo, zhi))  # fmt: skip
+    return WhittleFit(*result(problem, runs,
+                              lambda x: _information(model, problem, x, counts) / inflation,
+                              max_rel, int(counts.sum()), zlo, zhi, LOG_PARAMETERS))  # fmt: skip
 
 
-def _polish(scored, x, value, lo, hi, tol=_POLISH_TOL, max_iter=50):
-    """Fisher scoring from L-BFGS-B's end x: Newton steps with the expected Hessian F.
-
-    L-BFGS-B stops on the loop's flat ridges (K against Kp, B against Kd), where -l
-    changes little per step; F, the Whittle likelihood's curvature in expectation,
-    steps along them. Each step solves F d = -grad on the parameters not held at a
-    bound (those at a bound whose gradient points out), goes at most to the first bound
-    it meets (which is then held), halves until -l decreases (Armijo), and the scoring
-    stops when the predicted decrease grad' d / 2 is below ``tol`` (in -l: a step of
-    sqrt(2 tol) SEs), or after a halved step that gained less than ``_POLISH_STALL``
-    (far from an optimum, where F is a poor model of the curvature).
-    """
-    value, grad, info = scored(x, True)
-    for _ in range(max_iter):
-        held = ((x <= lo) & (grad > 0)) | ((x >= hi) & (grad < 0))
-        for _ in range(x.size + 1):  # each pass holds one more parameter, or stops
-            move = ~held
-            if not move.any():
-                return x, value
-            scale = np.sqrt(np.diag(info)[move])
-            if np.any(scale == 0):
-                return x, value
-            sub = info[np.ix_(move, move)] / np.outer(scale, scale)
-            step = np.zeros_like(x)
-            step[move] = -np.linalg.lstsq(sub, grad[move] / scale, rcond=1e-12)[0] / scale
-            room = np.where(step > 0, hi - x, np.where(step < 0, lo - x, np.inf))
-            with np.errstate(divide="ignore", invalid="ignore"):
-                reach = np.where(step != 0, room / step, np.inf)
-            blocked = move & (reach <= 0)
-            if not blocked.any():
-                break
-            held |= blocked
-        else:
-            return x, value
-        predicted = -float(grad @ step)
-        if predicted / 2 < tol:
-            break
-        first = int(np.argmin(reach))
-        alpha = min(1.0, float(reach[first]))
-        for halvings in range(30):
-            trial = np.clip(x + alpha * step, lo, hi)
-            if halvings == 0 and alpha == reach[first]:
-                trial[first] = hi[first] if step[first] > 0 else lo[first]
-            new = scored(trial)[0]
-            if new <= value - 1e-4 * alpha * predicted:
-                break
-            alpha /= 2
-        else:
-            break
-        stalled = halvings > 0 and value - new < _POLISH_STALL
-        x = trial
-        value, grad, info = scored(x, True)
-        if stalled:  # F is no model of -l here: leave L-BFGS-B's end, bettered
-            break
-    return x, value
-
-
-def _rescaled(model, problem, x0, level, fixed_values, zlo, zhi) -> FloatArray:
+def _rescaled(model, problem, x0, level, zlo, zhi) -> FloatArray:
     """Scale the free noise SDs of start x0 together so the model's power matches the data's."""
     noise = [i for i, n in enumerate(problem.free) if n in ("sd_n1", "sd_n2", "sd_n3")]
     x = x0.copy()

@@ -127,9 +127,11 @@ class WhittleBound:
 class _Problem:
     """Transformations between a free-parameter vector and the full parameter mapping."""
 
-    def __init__(self, values: dict[str, float], free: tuple[str, ...]) -> None:
+    def __init__(
+        self, values: dict[str, float], free: tuple[str, ...], log_names=LOG_PARAMETERS
+    ) -> None:
         self.values, self.free = values, free
-        self.log = np.array([n in LOG_PARAMETERS for n in free])
+        self.log = np.array([n in log_names for n in free])
 
     def full(self, x: FloatArray) -> dict[str, float]:
         out = dict(self.values)
@@ -150,14 +152,15 @@ def _information(model: SpectrumModel, problem: _Problem, x: FloatArray, counts:
     return (g * counts) @ g.T
 
 
-def _bound(values, free, covariance, max_relative_se, n_ordinates) -> WhittleBound:
+def _bound(values, free, covariance, max_relative_se, n_ordinates,
+           log_names=LOG_PARAMETERS) -> WhittleBound:  # fmt: skip
     """Turn a covariance in fitted coordinates into SEs, relative SEs and flags."""
     values = dict(values)
     se, rel = {}, {}
     var = np.diag(covariance)
     for i, name in enumerate(free):
         s = float(np.sqrt(max(var[i], 0.0)))
-        if name in LOG_PARAMETERS:
+        if name in log_names:
             se[name], rel[name] = values[name] * s, s
         else:
             se[name] = s
@@ -279,22 +282,28 @@ def whittle_crlb(
     values = check_parameters("params", params)
     const, free, max_rel = _setup(fs, body, noise_taus, lowpass, filter_rate, n_alias,
                                   derivative_n, free, max_relative_se, channel)  # fmt: skip
+    f, counts, reps = _design(const, durations, n_trials, band, skip_lowest)
+    for name in free:
+        if name in LOG_PARAMETERS and values[name] <= 0:
+            raise ValueError(f"params['{name}'] must be > 0 to be free (fitted as its log)")
+    model = SpectrumModel(f, **const)  # const: every argument of the model but f
+    problem = _Problem(values, free)
+    info = _information(model, problem, problem.vector(values), counts * float(reps))
+    return _bound(values, free, _inverse(info, free), max_rel, int(counts.sum() * reps))
+
+
+def _design(const, durations, n_trials, band, skip_lowest):
+    """A design's ordinates: (frequencies, count per trial set, repeats), checked."""
     durations = np.atleast_1d(array("durations", durations, ndim=(0, 1), minimum=0, strict=True))
     if durations.min() < MIN_DURATION:
         raise ValueError(f"every value of durations must be >= {MIN_DURATION} s")
     reps = integer("n_trials", n_trials, minimum=1)
     skip = integer("skip_lowest", skip_lowest, minimum=0)
-    for name in free:
-        if name in LOG_PARAMETERS and values[name] <= 0:
-            raise ValueError(f"params['{name}'] must be > 0 to be free (fitted as its log)")
     fband = _band(const["fs"], const["lowpass"], band)
     f, counts = np.unique(
         np.concatenate([_ordinates(int(round(t * const["fs"])) - 1, const["fs"], fband, skip)
                         for t in durations]), return_counts=True)  # fmt: skip
-    model = SpectrumModel(f, **const)  # const: every argument of the model but f
-    problem = _Problem(values, free)
-    info = _information(model, problem, problem.vector(values), counts * float(reps))
-    return _bound(values, free, _inverse(info, free), max_rel, int(counts.sum() * reps))
+    return f, counts, reps
 
 
 def _inverse(info: FloatArray, free: tuple[str, ...]) -> FloatArray:

@@ -85,6 +85,10 @@ CHANNELS = ("lean", "torque")
 
 _ALIAS_TOL = 1e-6
 
+CROSS = "cross"
+"""The lean-torque cross-spectrum (:mod:`.whittle_joint`), a model's private channel:
+2 sum_k W (m g h + I (2 pi g)^2) S_theta, real, and no sensor noise (independent sensors)."""
+
 
 def check_channel(channel: Any) -> str:
     """Return ``channel``, one of :data:`CHANNELS`, or raise naming ``channel``."""
@@ -197,7 +201,8 @@ class SpectrumModel:
         channel: str = "lean",
     ) -> None:
         self.f, self.fs, self.mgh, self.inertia = f, fs, mgh, inertia
-        self.derivative_n, self.channel = derivative_n, check_channel(channel)
+        self.derivative_n = derivative_n
+        self.channel = channel if channel == CROSS else check_channel(channel)
         after_sampling = filter_rate is not None and abs(filter_rate - fs) < 1e-9 * fs
         ks = np.arange(-n_alias, n_alias + 1)
         g = f[None, :] + ks[:, None] * fs
@@ -222,6 +227,8 @@ class SpectrumModel:
         self.noise_shape = np.array(shapes) * self.weight  # (3, n) per unit SD^2
         if self.channel == "torque":  # T = (m g h - I s^2) theta
             self.noise_shape *= np.abs(mgh - inertia * self.s**2) ** 2
+        elif self.channel == CROSS:  # lean x torque: m g h - I s^2 is real on s = j w
+            self.noise_shape *= (mgh - inertia * self.s**2).real
         s = self.s
         self.plant = inertia * s * s - mgh  # Delta without K + B s and the neural path
         self.inv_s = 1.0 / s
