@@ -293,7 +293,7 @@ def whittle_crlb(
 
 
 def _design(const, durations, n_trials, band, skip_lowest):
-    """A design's ordinates: (frequencies, count per trial set, repeats), checked."""
+    """Return a design's ordinates: (frequencies, count per trial set, repeats), checked."""
     durations = np.atleast_1d(array("durations", durations, ndim=(0, 1), minimum=0, strict=True))
     if durations.min() < MIN_DURATION:
         raise ValueError(f"every value of durations must be >= {MIN_DURATION} s")
