@@ -59,6 +59,7 @@ def _synthetic(n_trials: int, n: int, params: dict, seed: int) -> tuple[list, li
     """Lean and torque trials of the model's own spectral matrix (circulant synthesis):
     a time base for the fits, not an oracle of them."""
     from quietstance.identification.whittle_joint import JOINT_PARAMETERS, _JointModel
+    from quietstance.identification.whittle_joint_data import pendulum_factor
     from quietstance.identification.whittle_spectrum import body_constants
 
     mgh, inertia = body_constants(BODY)
@@ -68,6 +69,8 @@ def _synthetic(n_trials: int, n: int, params: dict, seed: int) -> tuple[list, li
                         derivative_n=np.inf)  # fmt: skip
     theta = np.array([params[k] for k in JOINT_PARAMETERS])
     (a, c, d), _ = model.evaluate(theta, np.zeros(0, np.int64))
+    factor = pendulum_factor(f, mgh, inertia)  # the model's torque is a lean: y / P
+    c, d = c * factor, d * factor**2
     rng = np.random.default_rng(seed)
     leans, torques = [], []
     for _ in range(n_trials):

@@ -55,9 +55,15 @@ def _model(f: np.ndarray) -> _JointModel:
                        derivative_n=np.inf)  # fmt: skip
 
 
-def _spectra(params: dict, f: np.ndarray) -> np.ndarray:
+def _spectra(params: dict, f: np.ndarray, torque: bool = False) -> np.ndarray:
+    """The model's S_xx, S_xy~, S_y~y~ (y~ the torque as a lean, y / P); with ``torque``
+    the torque's own S_xy = P S_xy~, S_yy = P^2 S_y~y~."""
     theta = np.array([params[n] for n in JOINT_PARAMETERS])
-    return _model(f).evaluate(theta, np.zeros(0, np.int64))[0]
+    spec = _model(f).evaluate(theta, np.zeros(0, np.int64))[0]
+    if torque:
+        factor = MGH + AVERAGE["inertia"] * (2 * np.pi * f) ** 2  # independent of the code
+        spec = spec * np.array([np.ones_like(f), factor, factor**2])
+    return spec
 
 
 def test_spectral_matrix_matches_a_fine_step_simulation():
@@ -72,7 +78,7 @@ def test_spectral_matrix_matches_a_fine_step_simulation():
         got.append([pxx, pxy.real, pyy, pxy.imag])
     got = np.array(got)  # (trials, 4, f)
     ok = (f >= 0.1) & (f <= 15.0)
-    model = _spectra(TRUTH, f[ok])
+    model = _spectra(TRUTH, f[ok], torque=True)
     edges = np.geomspace(0.1, 15.0, 14)
     for j, name in enumerate(["xx", "xy", "yy"]):
         ratio = got[:, j, ok] / model[j]
@@ -173,10 +179,10 @@ def test_fit_recovers_the_loop_from_lean_and_torque():
     gain and combination within 3 SEs of the truth, the SEs within 30 % of the joint
     bound, and B + Kd's SE well below the lean-only fit's.
 
-    The sensor SDs (and n3's level, which the torque's top band pins to 0.4 %) absorb
-    what little of the two channels is not one signal: here the taper's own
-    w T - P (w theta) = I (2 w' theta' + w'' theta) and the oracle's step, which put
-    sd_torque 1.6 times and sd_sensor 1.05 times their truth (module doc).
+    The fit turns the torque into a lean (y / P by the whole trial's DFT) before the
+    taper and the bins: tapered or binned as it is, the torque would not be P times the
+    tapered lean (w T - P (w theta) = I (2 w' theta' + w'' theta)) nor P constant in a
+    bin, and the sensor SDs would absorb that (sd_torque 1.6 times its truth here).
     """
     pairs = [_pair(400 + i) for i in range(5)]
     fixed = {k: TRUTH[k] for k in ("tau", "inv_omega_n", "sd_n1", "sd_n2")}
@@ -189,9 +195,9 @@ def test_fit_recovers_the_loop_from_lean_and_torque():
     for q in ["k", "b", "kp", "ki", "kd", "k+kp", "b+kd"]:
         assert abs(fit.estimates[q] - truth[q]) <= 3 * fit.bound.se[q], (q, fit.estimates[q])
         assert abs(fit.bound.se[q] / bound.se[q] - 1) < 0.3, q
-    assert 1.0 < fit.estimates["sd_torque"] / TORQUE < 2.5
-    assert abs(fit.estimates["sd_sensor"] / LASER - 1) < 0.1
-    assert abs(fit.estimates["sd_n3"] / 15.0 - 1) < 0.02
+    for q in ["sd_n3", "sd_sensor", "sd_torque"]:
+        assert abs(fit.estimates[q] - truth[q]) <= 3 * fit.bound.se[q], (q, fit.estimates[q])
+    assert abs(fit.estimates["sd_torque"] / TORQUE - 1) < 0.15
     from quietstance.identification.whittle import fit_whittle
 
     lean = fit_whittle([p[0] for p in pairs], FS, AVERAGE, n_starts=1, **kw)
@@ -235,6 +241,26 @@ def test_unpaired_or_bad_trials_are_refused_naming_them():
     "fit_whittle_joint / whittle_crlb_joint: a sensor SD held at 0, an unknown parameter",
     "ValueError: the singular spectral matrix, or the unknown name",
 )
+@pytest.mark.bad_input(
+    "library",
+    "fit_whittle_joint: a torque in the wrong unit (COP in m, or mm), of the wrong sign, or "
+    "a sample out of step with the lean",
+    "ValueError naming torques: the cross-spectrum's ratio to the lean's, or the lag in ms",
+)
+def test_torques_that_are_not_the_leans_pendulum_torque_are_refused():
+    x, y = _pair(400)
+    kw = dict(REC, fixed={k: TRUTH[k] for k in ("tau", "inv_omega_n", "sd_n1", "sd_n2")},
+              n_starts=1)  # fmt: skip
+    mg = AVERAGE["m"] * 9.81
+    for torque in (y / mg, 1000 * y, -y):  # COP in m, N mm, the sign flipped
+        with pytest.raises(ValueError, match="torques do not match leans"):
+            fit_whittle_joint([x], [torque], FS, AVERAGE, **kw)
+    with pytest.raises(ValueError, match=r"torques lag leans by about (9\.9\d|10) ms"):
+        fit_whittle_joint([x[1:]], [y[:-1]], FS, AVERAGE, **kw)
+    with pytest.raises(ValueError, match=r"torques lead leans by about (9\.9\d|10) ms"):
+        fit_whittle_joint([x[:-1]], [y[1:]], FS, AVERAGE, **kw)
+
+
 def test_a_silent_sensor_and_unknown_names_are_refused():
     x, y = _noise()
     for sensor in ("sd_sensor", "sd_torque"):
@@ -242,6 +268,8 @@ def test_a_silent_sensor_and_unknown_names_are_refused():
             fit_whittle_joint([x], [y], **dict(KW, fixed=dict(KW["fixed"], **{sensor: 0.0})))
     with pytest.raises(ValueError, match="unknown parameter 'sd_cop'"):
         fit_whittle_joint([x], [y], bounds={"sd_cop": (0, 1)}, **KW)
+    with pytest.raises(ValueError, match=r"unknown parameters \['sd_cop'\]; known: .*sd_torque"):
+        fit_whittle_joint([x], [y], start={"sd_cop": 1.0}, **KW)
     with pytest.raises(ValueError, match="lacks 'sd_torque'"):
         whittle_crlb_joint({k: TRUTH[k] for k in JOINT_PARAMETERS[:-1]}, FS, AVERAGE, [60.0],
                            free=["k"], **REC)  # fmt: skip

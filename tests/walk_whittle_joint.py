@@ -8,12 +8,20 @@ _TRUTH = dict(k=600.0, b=5.0, kp=100.0, ki=100.0, kd=200.0, tau=0.08, inv_omega_
 
 
 def _pair(n: int = 1000) -> tuple[np.ndarray, np.ndarray]:
+    """A sway-like lean (AR(1), 0.16 Hz corner) and its rigid pendulum's torque, noisy."""
     rng = np.random.default_rng(3)
-    x = np.cumsum(1e-4 * rng.standard_normal(n))
-    return x, 500.0 * x + 0.05 * rng.standard_normal(n)
+    x = np.zeros(n)
+    for i in range(1, n):
+        x[i] = 0.99 * x[i - 1] + 1e-4 * rng.standard_normal()
+    f = np.fft.rfftfreq(n, 0.01)
+    torque = np.fft.irfft(np.fft.rfft(x) * (491.3 + 55.2 * (2 * np.pi * f) ** 2), n)
+    return x, torque + 0.05 * rng.standard_normal(n)
 
 
 VALID = {
+    "identification.whittle_joint_data.pendulum_factor": lambda: dict(
+        f=np.array([0.0, 1.0]), mgh=491.3, inertia=55.2
+    ),
     "identification.whittle_joint.fit_whittle_joint": lambda: dict(
         leans=[_pair()[0]],
         torques=[_pair()[1]],

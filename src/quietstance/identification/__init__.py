@@ -18,7 +18,8 @@ Tools layer: knows no study.
 - :mod:`.whittle_spectrum`, :mod:`.whittle`, :mod:`.whittle_bound` -- the whole loop's
   sway spectrum, its Whittle fit (lean or torque) and the Cramer-Rao bound of a design;
 - :mod:`.whittle_joint` -- the same from lean and torque recorded together (their 2 x 2
-  spectral matrix), and :mod:`.whittle_search` the search the two fits share;
+  spectral matrix; :mod:`.whittle_joint_data` turns the torque into a lean and checks
+  it), and :mod:`.whittle_search` the search the two fits share;
 - :mod:`.grid_fits` -- both models' fits over a grid of sensor noise by
   superposition, and model 2's over candidate 1/wn, each from one pass over the data.
 

@@ -331,8 +331,8 @@ def fit_whittle(
     first = dict(DEFAULT_START)
     if const["channel"] == "torque":
         lim["sd_sensor"], first["sd_sensor"] = TORQUE_SENSOR["bounds"], TORQUE_SENSOR["start"]
-    first.update(check_parameters("start", start or {}, complete=False))
-    limits(lim, first, free, bounds, PARAMETERS)
+    limits(lim, first, free, bounds, PARAMETERS, start,
+           lambda name, v: check_parameters(name, v, complete=False))  # fmt: skip
     width = real("bin_width", bin_width, minimum=0)
     fband = _band(fs, const["lowpass"], band)
     tp = real("taper", taper, minimum=0, maximum=1)

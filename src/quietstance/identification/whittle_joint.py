@@ -23,6 +23,13 @@ noise (the lean above 2-3 Hz, where P lifts the torque by (I w^2)^2) and the tel
 of each sensor's floor from the loop's own spectrum. Both sensor SDs must be > 0: at 0
 the matrix is singular.
 
+The fit works on the torque turned into a lean, y~ = y / P, by the DFT of each whole
+(mirrored) trial (:mod:`.whittle_joint_data`), and on S~ = D S D, D = diag(1, 1 / P(f)):
+the likelihood of each ordinate is the same, but the taper and the bins then act on
+one signal twice, where on y itself they would break the rank one (w T - P (w theta) =
+I (2 w' theta' + w'' theta), and P changes within a bin) and the sensor SDs would
+absorb it. The fit refuses torques that are not the lean's (units, sign, lag).
+
 The Whittle negative log-likelihood of the periodogram matrices I_j (2 X_j conj(Y_j) /
 (fs sum w^2) of the tapered trials, of which only Re I_xy enters: S is real) is::
 
@@ -56,6 +63,7 @@ from .whittle_bound import (
     _Problem,
     _setup,
 )
+from .whittle_joint_data import _check_pairing, _periodogram_matrices, pendulum_factor
 from .whittle_search import limits, result, search
 from .whittle_spectrum import CROSS, LOG_PARAMETERS, PARAMETERS, SpectrumModel, check_parameters
 
@@ -80,6 +88,9 @@ class _JointModel:
         self.torque = SpectrumModel(f, **dict(const, channel="torque"))
         self.cross = SpectrumModel(f, **dict(const, channel=CROSS))
         self.fs, self.post = self.lean.fs, self.lean.post
+        # the torque as a lean (module doc): y / P, P = m g h + I (2 pi f)^2 at f
+        inv_p = 1.0 / pendulum_factor(f, const["mgh"], const["inertia"])
+        self.scale = np.array([np.ones_like(f), inv_p, inv_p * inv_p])
 
     def evaluate(self, theta: FloatArray, which: NDArray[np.int64]):
         """Return the (3, n_f) spectra xx, xy, yy and their (3, len(which), n_f) derivatives.
@@ -95,7 +106,8 @@ class _JointModel:
         cross_w = np.where(which >= _SENSOR, none, which)
         parts = [self.lean.evaluate(lean_t, lean_w), self.cross.evaluate(cross_t, cross_w),
                  self.torque.evaluate(torque_t, torque_w)]  # fmt: skip
-        return np.array([p[0] for p in parts]), np.array([p[1] for p in parts])
+        spec, ds = np.array([p[0] for p in parts]), np.array([p[1] for p in parts])
+        return spec * self.scale, ds * self.scale[:, None, :]
 
 
 def _joint_score(spec, ds, counts, sums, info=False):
@@ -129,6 +141,11 @@ def _joint_score(spec, ds, counts, sums, info=False):
 def _check_values(name: str, values: Any, complete: bool) -> dict[str, float]:
     """``values`` (a mapping of :data:`JOINT_PARAMETERS`) as floats, checked."""
     rest = dict(values) if isinstance(values, Mapping) else values
+    unknown = sorted(set(rest) - set(JOINT_PARAMETERS)) if isinstance(rest, dict) else []
+    if unknown:
+        raise ValueError(
+            f"{name} has unknown parameters {unknown}; known: {list(JOINT_PARAMETERS)}"
+        )
     torque = rest.pop("sd_torque", None) if isinstance(rest, dict) else None
     out = check_parameters(name, rest, complete=complete)
     if torque is not None:
@@ -142,27 +159,6 @@ def _check_values(name: str, values: Any, complete: bool) -> dict[str, float]:
                 "torque are one signal and their spectral matrix is singular"
             )
     return out
-
-
-def _periodogram_matrices(leans, torques, fs, band, taper, skip):
-    """Return the ordinates in the band, I_xx, Re I_xy, I_yy and the taper's inflation."""
-    from scipy.signal.windows import tukey
-
-    fr, mats, inflation = [], [], []
-    for x, y in zip(leans, torques, strict=True):
-        n = x.size
-        w = tukey(n, taper) if taper > 0 else np.ones(n)
-        f = np.arange(1, (n - 1) // 2 + 1) * fs / n
-        ok = (f > band[0]) & (f <= band[1]) & (np.arange(f.size) >= skip)
-        top = (n - 1) // 2 + 1
-        fx = np.fft.rfft(w * (x - x.mean()))[1:top]
-        fy = np.fft.rfft(w * (y - y.mean()))[1:top]
-        norm = 2.0 / (fs * np.sum(w * w))
-        block = np.array([np.abs(fx) ** 2, (fx * fy.conj()).real, np.abs(fy) ** 2]) * norm
-        fr.append(f[ok])
-        mats.append(block[:, ok])
-        inflation.append(n * np.sum(w**4) / np.sum(w * w) ** 2)
-    return np.concatenate(fr), np.concatenate(mats, axis=1), float(np.mean(inflation))
 
 
 def _information(model, problem, x, counts):
@@ -254,7 +250,10 @@ def fit_whittle_joint(
         Naming the argument: NaN in a trial, unequal numbers or lengths of lean and
         torque trials, a trial shorter than MIN_DURATION or constant, a body with
         m g h <= 0, a sensor SD held at 0, unknown parameter names, a start outside its
-        bounds.
+        bounds; torques that are not the leans' rigid-pendulum torque: their
+        cross-spectrum below 1 Hz not within a factor of 3 of P times the lean's (units,
+        sign, another body), or, on trials of at least 20 s, a lag or lead of more than
+        half a sample between the channels.
     SingularInformationError
         The information at the estimate is singular.
 
@@ -303,16 +302,18 @@ def fit_whittle_joint(
                 raise ValueError(f"{name}[{i}] is constant: no sway to fit")
     lim = dict(DEFAULT_BOUNDS, sd_torque=TORQUE_SENSOR["bounds"])
     first = dict(DEFAULT_START, sd_torque=TORQUE_SENSOR["start"])
-    first.update(_check_values("start", start or {}, complete=False))
-    limits(lim, first, free, bounds, JOINT_PARAMETERS)
+    limits(lim, first, free, bounds, JOINT_PARAMETERS, start,
+           lambda name, v: _check_values(name, v, complete=False))  # fmt: skip
     width = real("bin_width", bin_width, minimum=0)
     fband = _band(fs, const["lowpass"], band)
     tp = real("taper", taper, minimum=0, maximum=1)
     skip = integer("skip_lowest", skip_lowest, minimum=0)
-    f, mats, inflation = _periodogram_matrices(xs, ys, fs, fband, tp, skip)
+    f, mats, inflation = _periodogram_matrices(xs, ys, fs, fband, tp, skip, const["mgh"],
+                                               const["inertia"])  # fmt: skip
     if f.size == 0:
         raise ValueError(f"no periodogram ordinate lies in the band {fband} Hz")
-    binned = [_bins(f, m, width) for m in mats]
+    _check_pairing(f, mats, fs)
+    binned = [_bins(f, m, width) for m in mats[:3]]
     f, counts = binned[0][0], binned[0][1]
     sums = np.array([b[2] for b in binned])
     model = _JointModel(f, **const)
@@ -330,7 +331,7 @@ def fit_whittle_joint(
         x = _rescaled(model.lean, problem, x0, sums[0] / counts, zlo, zhi)
         if "sd_torque" in free:
             i = free.index("sd_torque")
-            level = sums[2] / counts / model.post
+            level = sums[2] / counts / model.post / model.scale[2]
             top = level[-max(1, level.size // 20) :].mean()
             x[i] = np.clip(0.5 * np.log(top * fs / 2), zlo[i], zhi[i])
         return x

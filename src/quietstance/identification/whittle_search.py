@@ -50,14 +50,21 @@ def limits(
     free: tuple[str, ...],
     bounds: Mapping[str, Any] | None,
     known: tuple[str, ...],
+    start: Mapping[str, float] | None,
+    check: Callable[[str, Any], dict[str, float]],
 ) -> None:
-    """Replace ``lim``'s entries by ``bounds``' (checked) and check ``first`` within them."""
+    """Check ``bounds`` into ``lim``, then ``start`` (by ``check``) into ``first``, in range.
+
+    The order of the checks is the errors' order: bounds, then the start's names and
+    values, then each free start within its bounds.
+    """
     for k, v in (bounds or {}).items():
         if k not in known:
             raise ValueError(f"bounds has an unknown parameter {k!r}")
         lim[k] = tuple(real(f"bounds['{k}'][{i}]", b, minimum=0) for i, b in enumerate(v))
         if len(lim[k]) != 2 or not lim[k][0] < lim[k][1]:
             raise ValueError(f"bounds['{k}'] must be (low, high) with low < high; got {v!r}")
+    first.update(check("start", start or {}))
     for n in free:
         if not lim[n][0] <= first[n] <= lim[n][1]:
             raise ValueError(f"start['{n}'] = {first[n]:g} lies outside bounds {lim[n]}")
