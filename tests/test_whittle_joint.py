@@ -275,3 +275,33 @@ def test_a_silent_sensor_and_unknown_names_are_refused():
                            free=["k"], **REC)  # fmt: skip
     with pytest.raises(ValueError, match="free must be distinct names"):
         whittle_crlb_joint(TRUTH, FS, AVERAGE, [60.0], free=["k", "sd_cop"], **REC)
+
+
+# ------------------------------------------------------------------ the search's driver
+
+
+def _rosenbrock(x: np.ndarray) -> tuple[float, np.ndarray]:
+    from scipy.optimize import rosen, rosen_der
+
+    return float(rosen(x)), rosen_der(x)
+
+
+@pytest.mark.parametrize("maxiter", [2000, 7])
+@pytest.mark.parametrize("start", [[-1.2, 1.0, 0.5, -0.3], [2.0, 2.0, 2.0, 2.0]])
+def test_the_lbfgsb_driver_is_scipys_minimize_bit_for_bit(start, maxiter):
+    """whittle_search.lbfgsb drives SciPy's compiled L-BFGS-B itself: against
+    scipy.optimize.minimize on a bounded Rosenbrock (some bounds active), the same x,
+    value, iterations, evaluations and message, to the last bit."""
+    from scipy.optimize import minimize
+
+    from quietstance.identification.whittle_search import OPTIONS, lbfgsb
+
+    lo, hi = np.array([-2.0, 0.3, -2.0, 1.2]), np.array([2.0, 2.0, 0.8, 3.0])
+    opts = dict(OPTIONS, maxiter=maxiter)
+    ours = lbfgsb(_rosenbrock, np.array(start), lo, hi, **opts)
+    theirs = minimize(_rosenbrock, np.array(start), jac=True, method="L-BFGS-B",
+                      bounds=list(zip(lo, hi, strict=True)), options=opts)  # fmt: skip
+    assert np.array_equal(ours.x, theirs.x) and ours.fun == theirs.fun
+    assert (ours.nit, ours.nfev, ours.success, ours.message) == (
+        theirs.nit, theirs.nfev, theirs.success, theirs.message)  # fmt: skip
+    assert ours.success == (maxiter == 2000)

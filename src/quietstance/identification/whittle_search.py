@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.optimize import minimize
+from scipy.optimize import OptimizeResult, minimize
 
 from .._checks import integer, real
 from .whittle_bound import _bound, _inverse, _Problem
@@ -98,11 +98,86 @@ def search(
     for j in range(integer("n_starts", n_starts, minimum=1)):
         x0 = problem.vector(first) if j == 0 else rng.uniform(zlo, zhi)
         x0 = rescale(x0)
-        res = minimize(nll, x0 / sc, jac=True, method="L-BFGS-B", options=OPTIONS,
-                       bounds=list(zip(zlo / sc, zhi / sc, strict=True)))  # fmt: skip
+        res = lbfgsb(nll, x0 / sc, zlo / sc, zhi / sc, **OPTIONS)
         res.x, res.fun = polish(scored, res.x * sc, res.fun, zlo, zhi)
         runs.append((res, x0))
     return runs
+
+
+def lbfgsb(
+    fun: Callable[[FloatArray], tuple[float, FloatArray]],
+    x0: FloatArray,
+    lo: FloatArray,
+    hi: FloatArray,
+    *,
+    ftol: float,
+    gtol: float,
+    maxiter: int,
+    maxcor: int = 10,
+    maxfun: int = 15000,
+    maxls: int = 20,
+) -> OptimizeResult:
+    """Minimise ``fun`` (value and gradient) within [lo, hi] by SciPy's L-BFGS-B.
+
+    The loop of ``scipy.optimize.minimize(fun, x0, jac=True, method="L-BFGS-B",
+    bounds=..., options=...)`` (SciPy's ``_minimize_lbfgsb``) around the same compiled
+    routine ``setulb``, without the per-evaluation wrappers, which cost twice the
+    Whittle likelihood's own time: the same iterates, bit for bit, the same ``x``,
+    ``fun``, ``nit``, ``nfev``, ``success`` and ``message`` (a test compares them). A
+    SciPy whose routine has another interface (before 1.15) runs ``minimize`` itself.
+    """
+    import scipy
+
+    if tuple(int(v) for v in scipy.__version__.split(".")[:2]) < (1, 15):
+        return minimize(fun, x0, jac=True, method="L-BFGS-B",
+                        bounds=list(zip(lo, hi, strict=True)),
+                        options=dict(ftol=ftol, gtol=gtol, maxiter=maxiter, maxcor=maxcor,
+                                     maxfun=maxfun, maxls=maxls))  # fmt: skip
+    from scipy.optimize import _lbfgsb
+    from scipy.optimize._lbfgsb_py import status_messages, task_messages
+
+    n = x0.size
+    low, high = np.asarray(lo, dtype=np.float64), np.asarray(hi, dtype=np.float64)
+    if (low > high).any():
+        raise ValueError("LBFGSB - one of the lower bounds is greater than an upper bound.")
+    nbd = np.where(np.isinf(low), np.where(np.isinf(high), 0, 3), np.where(np.isinf(high), 1, 2))
+    nbd = nbd.astype(np.int32)
+    low_bnd, upper_bnd = np.where(np.isinf(low), 0.0, low), np.where(np.isinf(high), 0.0, high)
+    x = np.array(np.clip(np.asarray(x0, dtype=float).ravel(), low, high), dtype=np.float64)
+    f: Any = np.array(0.0, dtype=np.float64)
+    g = np.zeros(n, dtype=np.float64)
+    wa = np.zeros(2 * maxcor * n + 5 * n + 11 * maxcor * maxcor + 8 * maxcor, np.float64)
+    iwa = np.zeros(3 * n, dtype=np.int32)
+    task, ln_task = np.zeros(2, dtype=np.int32), np.zeros(2, dtype=np.int32)
+    lsave, isave = np.zeros(4, dtype=np.int32), np.zeros(44, dtype=np.int32)
+    dsave = np.zeros(29, dtype=np.float64)
+    factr = ftol / np.finfo(float).eps
+    last = b""  # minimize's memo: an x asked for again is not re-run (its bytes, cheaper)
+    nfev = n_iterations = 0
+    while True:
+        g = g.astype(np.float64)
+        _lbfgsb.setulb(maxcor, x, low_bnd, upper_bnd, nbd, f, g, factr, gtol, wa, iwa, task,
+                       lsave, isave, dsave, maxls, ln_task)  # fmt: skip
+        if task[0] == 3:
+            if x.tobytes() != last:
+                last = x.tobytes()
+                value, grad = fun(x.astype(np.float64))
+                nfev += 1
+                cached = (value if np.isscalar(value) else np.asarray(value).item(),
+                          np.atleast_1d(grad))  # fmt: skip
+            f, g = cached
+        elif task[0] == 1:
+            n_iterations += 1
+            if n_iterations >= maxiter:
+                task[0], task[1] = 5, 504
+            elif nfev > maxfun:
+                task[0], task[1] = 5, 502
+        else:
+            break
+    warnflag = 0 if task[0] == 4 else 1 if nfev > maxfun or n_iterations >= maxiter else 2
+    message = status_messages[task[0]] + ": " + task_messages[task[1]]
+    return OptimizeResult(fun=f, jac=g, nfev=nfev, njev=nfev, nit=n_iterations,
+                          status=warnflag, message=message, x=x, success=warnflag == 0)  # fmt: skip
 
 
 def result(
