@@ -154,7 +154,9 @@ def lbfgsb(
     factr = ftol / np.finfo(float).eps
     last = b""  # minimize's memo: an x asked for again is not re-run (its bytes, cheaper)
     nfev = n_iterations = 0
-    while True:
+    # each iteration asks for at most maxls + 1 evaluations and one NEW_X; the stops on
+    # maxiter and maxfun end the loop well within this bound
+    for _ in range(2 * (maxfun + maxiter * (maxls + 2)) + 10):
         g = g.astype(np.float64)
         _lbfgsb.setulb(maxcor, x, low_bnd, upper_bnd, nbd, f, g, factr, gtol, wa, iwa, task,
                        lsave, isave, dsave, maxls, ln_task)  # fmt: skip
@@ -174,6 +176,8 @@ def lbfgsb(
                 task[0], task[1] = 5, 502
         else:
             break
+    else:  # pragma: no cover - the routine stops on maxiter or maxfun first
+        raise RuntimeError("L-BFGS-B asked for more steps than its limits allow")
     warnflag = 0 if task[0] == 4 else 1 if nfev > maxfun or n_iterations >= maxiter else 2
     message = status_messages[task[0]] + ": " + task_messages[task[1]]
     return OptimizeResult(fun=f, jac=g, nfev=nfev, njev=nfev, nit=n_iterations,
