@@ -261,6 +261,24 @@ def test_torques_that_are_not_the_leans_pendulum_torque_are_refused():
         fit_whittle_joint([x[:-1]], [y[1:]], FS, AVERAGE, **kw)
 
 
+@pytest.mark.bad_input(
+    "library",
+    "fit_whittle_joint: a lean computed from the same plate's COP (one signal twice)",
+    "ValueError: leans and torques are one signal, fit one of them alone",
+)
+def test_a_lean_computed_from_the_torque_is_refused_as_no_second_sensor():
+    from quietstance.posturography.com import com_by_lowpass
+
+    _, y = _pair(400)
+    mg = AVERAGE["m"] * 9.81
+    omega0 = np.sqrt(MGH / AVERAGE["inertia"])
+    lean = com_by_lowpass(y / mg, FS, omega0) / AVERAGE["h"]  # the COM over h, from the COP
+    kw = dict(REC, fixed={k: TRUTH[k] for k in ("tau", "inv_omega_n", "sd_n1", "sd_n2")},
+              n_starts=1)  # fmt: skip
+    with pytest.raises(ValueError, match="leans and torques are one signal"):
+        fit_whittle_joint([lean], [y], FS, AVERAGE, **kw)
+
+
 def test_a_silent_sensor_and_unknown_names_are_refused():
     x, y = _noise()
     for sensor in ("sd_sensor", "sd_torque"):

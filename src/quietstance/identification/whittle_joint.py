@@ -253,7 +253,8 @@ def fit_whittle_joint(
         bounds; torques that are not the leans' rigid-pendulum torque: their
         cross-spectrum below 1 Hz not within a factor of 3 of P times the lean's (units,
         sign, another body), or, on trials of at least 20 s, a lag or lead of more than
-        half a sample between the channels.
+        half a sample between the channels; a lean computed from the torque itself
+        (coherence 1: one signal twice, not two sensors).
     SingularInformationError
         The information at the estimate is singular.
 

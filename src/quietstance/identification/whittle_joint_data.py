@@ -105,6 +105,18 @@ def _check_pairing(f: FloatArray, mats: FloatArray, fs: float) -> None:
             "about 1 is expected. Give torques in N m (m g COP with COP in m, positive "
             "forward with a forward lean) and leans in rad, of the same body"
         )
+    # one signal twice (a lean computed from this very torque, e.g. a COM estimate from
+    # the plate's COP): the pooled coherence is 1 where two sensors' noises keep it below
+    top = f >= 0.5 * f.max()
+    if top.sum() >= 20:
+        xx, xy, yy = (mats[k, top].sum() for k in range(3))
+        quad = mats[3, top].sum()
+        if 1.0 - (xy * xy + quad * quad) / (xx * yy) < 1e-6:
+            raise ValueError(
+                "leans and torques are one signal (their coherence is 1 in the band's top "
+                "half): a lean computed from this torque (a COM estimate from the same "
+                "plate's COP) is not a second sensor; fit one of them alone (fit_whittle)"
+            )
     band = (f >= 0.3) & (f <= 3.0) & (mats[4] > 0)
     if not band.any():
         return
