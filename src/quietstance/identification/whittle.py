@@ -56,9 +56,9 @@ from scipy.signal.windows import tukey
 
 from .._checks import integer, real, trials
 from .whittle_bound import (
-    MIN_DURATION,
     WhittleBound,
     _band,
+    _check_trial,
     _information,
     _Problem,
     _setup,
@@ -317,16 +317,8 @@ def fit_whittle(
                                   derivative_n, free, max_relative_se, channel)  # fmt: skip
     fs = const["fs"]
     data = trials("thetas", thetas)
-    need = int(np.ceil(MIN_DURATION * fs - 1e-9))
     for i, x in enumerate(data):
-        if x.size < need:
-            raise ValueError(
-                f"thetas[{i}] has {x.size} samples ({x.size / fs:g} s at {fs:g} Hz); "
-                f"fit_whittle needs at least {need} (MIN_DURATION = {MIN_DURATION:g} s: the "
-                "periodogram must resolve the sway below 1 Hz)"
-            )
-        if np.ptp(x) == 0:
-            raise ValueError(f"thetas[{i}] is constant: no sway to fit")
+        _check_trial("thetas", i, x, fs, "fit_whittle")
     lim = dict(DEFAULT_BOUNDS)
     first = dict(DEFAULT_START)
     if const["channel"] == "torque":
@@ -372,11 +364,16 @@ def _rescaled(model, problem, x0, level, zlo, zhi) -> FloatArray:
     x = x0.copy()
     if "sd_sensor" in problem.free:
         i = problem.free.index("sd_sensor")
-        top = (level / model.post)[-max(1, level.size // 20) :].mean()
-        x[i] = np.clip(0.5 * np.log(top * model.fs / 2), zlo[i], zhi[i])
+        x[i] = _sensor_start(level / model.post, model.fs, zlo[i], zhi[i])
     if noise:
         p = problem.full(x)
         low = slice(0, max(1, level.size // 2))
         ratio = level[low].sum() / model.spectrum(p)[low].sum()
         x[noise] = np.clip(x[noise] + 0.5 * np.log(ratio), zlo[noise], zhi[noise])
     return x
+
+
+def _sensor_start(level: FloatArray, fs: float, lo: float, hi: float) -> float:
+    """Return the log sensor SD whose white floor 2 sd^2 / fs is the top 5 % of ``level``."""
+    top = level[-max(1, level.size // 20) :].mean()
+    return float(np.clip(0.5 * np.log(top * fs / 2), lo, hi))

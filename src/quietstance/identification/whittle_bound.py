@@ -191,7 +191,7 @@ def _ordinates(n: int, fs: float, band: tuple[float, float], skip: int = 0) -> F
 
 
 def _setup(fs, body, noise_taus, lowpass, filter_rate, n_alias, derivative_n, free, max_rel,
-           channel="lean"):  # fmt: skip
+           channel="lean", known=PARAMETERS):  # fmt: skip
     fs = real("fs", fs, minimum=0, strict=True)
     mgh, inertia = body_constants(body)
     rate = None if filter_rate is None else real("filter_rate", filter_rate, minimum=0, strict=True)
@@ -201,10 +201,23 @@ def _setup(fs, body, noise_taus, lowpass, filter_rate, n_alias, derivative_n, fr
                  derivative_n=real("derivative_n", derivative_n, minimum=0, strict=True,
                                    allow_inf=True), channel=check_channel(channel))  # fmt: skip
     free = names("free", free)
-    bad = [n for n in free if n not in PARAMETERS]
+    bad = [n for n in free if n not in known]
     if bad or not free or len(set(free)) != len(free):
-        raise ValueError(f"free must be distinct names among {list(PARAMETERS)}; got {free!r}")
+        raise ValueError(f"free must be distinct names among {list(known)}; got {free!r}")
     return const, free, real("max_relative_se", max_rel, minimum=0, strict=True)
+
+
+def _check_trial(name: str, i: int, x: FloatArray, fs: float, caller: str) -> None:
+    """Refuse trial ``name[i]`` shorter than :data:`MIN_DURATION` or constant."""
+    need = int(np.ceil(MIN_DURATION * fs - 1e-9))
+    if x.size < need:
+        raise ValueError(
+            f"{name}[{i}] has {x.size} samples ({x.size / fs:g} s at {fs:g} Hz); "
+            f"{caller} needs at least {need} (MIN_DURATION = {MIN_DURATION:g} s: the "
+            "periodogram must resolve the sway below 1 Hz)"
+        )
+    if np.ptp(x) == 0:
+        raise ValueError(f"{name}[{i}] is constant: no sway to fit")
 
 
 def whittle_crlb(

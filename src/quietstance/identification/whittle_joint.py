@@ -51,13 +51,21 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._checks import integer, names, real, trials
-from .whittle import DEFAULT_BOUNDS, DEFAULT_START, TORQUE_SENSOR, WhittleFit, _bins, _rescaled
+from .._checks import integer, real, trials
+from .whittle import (
+    DEFAULT_BOUNDS,
+    DEFAULT_START,
+    TORQUE_SENSOR,
+    WhittleFit,
+    _bins,
+    _rescaled,
+    _sensor_start,
+)
 from .whittle_bound import (
-    MIN_DURATION,
     WhittleBound,
     _band,
     _bound,
+    _check_trial,
     _design,
     _inverse,
     _Problem,
@@ -175,11 +183,6 @@ def _theta(problem, x):
     return theta, np.array([JOINT_PARAMETERS.index(n) for n in problem.free], dtype=np.int64)
 
 
-def _split(free: tuple[str, ...]) -> tuple[str, ...]:
-    """Return the free parameters of the loop's spectrum (all but ``sd_torque``)."""
-    return tuple(n for n in free if n != "sd_torque")
-
-
 def fit_whittle_joint(
     leans: Sequence[ArrayLike],
     torques: Sequence[ArrayLike],
@@ -283,24 +286,18 @@ def fit_whittle_joint(
     free = tuple(n for n in JOINT_PARAMETERS if n not in fixed_values)
     if not free:
         raise ValueError("fixed holds every parameter: nothing to fit")
-    const, _, max_rel = _setup(fs, body, noise_taus, lowpass, filter_rate, n_alias,
-                               derivative_n, _split(free) or ("k",), max_relative_se)  # fmt: skip
+    const, free, max_rel = _setup(fs, body, noise_taus, lowpass, filter_rate, n_alias,
+                                  derivative_n, free, max_relative_se,
+                                  known=JOINT_PARAMETERS)  # fmt: skip
     fs = const["fs"]
     xs, ys = trials("leans", leans), trials("torques", torques)
     if len(xs) != len(ys):
         raise ValueError(f"leans has {len(xs)} trials but torques {len(ys)}: give them in pairs")
-    need = int(np.ceil(MIN_DURATION * fs - 1e-9))
     for i, (x, y) in enumerate(zip(xs, ys, strict=True)):
         if x.size != y.size:
             raise ValueError(f"leans[{i}] has {x.size} samples but torques[{i}] {y.size}")
-        if x.size < need:
-            raise ValueError(
-                f"leans[{i}] has {x.size} samples ({x.size / fs:g} s at {fs:g} Hz); the fit "
-                f"needs at least {need} (MIN_DURATION = {MIN_DURATION:g} s)"
-            )
-        for name, z in (("leans", x), ("torques", y)):
-            if np.ptp(z) == 0:
-                raise ValueError(f"{name}[{i}] is constant: no sway to fit")
+        _check_trial("leans", i, x, fs, "fit_whittle_joint")
+        _check_trial("torques", i, y, fs, "fit_whittle_joint")
     lim = dict(DEFAULT_BOUNDS, sd_torque=TORQUE_SENSOR["bounds"])
     first = dict(DEFAULT_START, sd_torque=TORQUE_SENSOR["start"])
     limits(lim, first, free, bounds, JOINT_PARAMETERS, start,
@@ -330,11 +327,10 @@ def fit_whittle_joint(
 
     def rescale(x0: FloatArray) -> FloatArray:
         x = _rescaled(model.lean, problem, x0, sums[0] / counts, zlo, zhi)
-        if "sd_torque" in free:
+        if "sd_torque" in free:  # from the torque's own level, N^2 m^2 / Hz
             i = free.index("sd_torque")
             level = sums[2] / counts / model.post / model.scale[2]
-            top = level[-max(1, level.size // 20) :].mean()
-            x[i] = np.clip(0.5 * np.log(top * fs / 2), zlo[i], zhi[i])
+            x[i] = _sensor_start(level, fs, zlo[i], zhi[i])
         return x
 
     runs = search(scored, problem, first, zlo, zhi, n_starts, seed, rescale)
@@ -412,13 +408,9 @@ def whittle_crlb_joint(
     True
     """
     values = _check_values("params", params, complete=True)
-    chosen = names("free", free)
-    if not chosen or len(set(chosen)) != len(chosen) or set(chosen) - set(JOINT_PARAMETERS):
-        raise ValueError(
-            f"free must be distinct names among {list(JOINT_PARAMETERS)}; got {free!r}"
-        )
-    const, _, max_rel = _setup(fs, body, noise_taus, lowpass, filter_rate, n_alias,
-                               derivative_n, _split(chosen) or ("k",), max_relative_se)  # fmt: skip
+    const, chosen, max_rel = _setup(fs, body, noise_taus, lowpass, filter_rate, n_alias,
+                                    derivative_n, free, max_relative_se,
+                                    known=JOINT_PARAMETERS)  # fmt: skip
     f, counts, reps = _design(const, durations, n_trials, band, skip_lowest)
     for name in chosen:
         if name in _LOG and values[name] <= 0:
