@@ -256,8 +256,10 @@ def fit_whittle_joint(
         bounds; torques that are not the leans' rigid-pendulum torque: their
         cross-spectrum below 1 Hz not within a factor of 3 of P times the lean's (units,
         sign, another body), or, on trials of at least 20 s, a lag or lead of more than
-        half a sample between the channels; a lean computed from the torque itself
-        (coherence 1: one signal twice, not two sensors).
+        half a sample between the channels; a lean that is an exact copy of the torque
+        as a lean (coherence 1: one signal twice, not two sensors). A lean computed from
+        the same plate's COP by another filter is not caught: its fitted ``sd_sensor``
+        comes out far below any lean sensor's (0.16 urad on an HBEDB trial).
     SingularInformationError
         The information at the estimate is singular.
 
