@@ -21,6 +21,13 @@ tapered periodogram's expectation exceed S): the same with bins of every ordinat
 coloured design Ki is unbiased (0.00 SE, 0.94, 100 subjects) and skipping costs 28 % on
 Ki's SE and 47 % on K + Kp's. The earlier 0.85 was 40 subjects (+-0.035).
 
+Measured on 2026-12-22, where B >= 0 binds (B at 0 in about a third of the white fits):
+white, 400 draws: K, Kd and B + Kd cover 0.97, 0.98 and 0.97 (+-0.01), spread 0.85-0.87
+of the bound (a Wald interval at one binding bound loses its miss on one side: about
+0.975); K + Kp 0.97 (spread 1.03), Ki 0.90 (bias -0.59 SE, above). Coloured, 300 draws:
+K + Kp 0.98, Ki 0.97, and K, Kd, B + Kd 1.00 (spread 0.61-0.63: B, unidentified, sits at
+0 in most fits, so they are in effect estimated with B known).
+
 Usage:  python bench/whittle_calibration.py [--design white] [--reps 40] [--skip-lowest 0]
 """
 

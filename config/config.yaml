@@ -284,6 +284,9 @@ identification:
       - {name: 5x300_population, n_trials: 5, duration: 300.0, hold: population, body: anthropometric}
       - {name: 5x300_free, n_trials: 5, duration: 300.0, hold: free, body: truth}
       - {name: hbedb_3x60, n_trials: 3, duration: 60.0, hold: population, body: anthropometric}
+    # held 1/wn and anthropometric body: uncertain (their spread in the intervals and
+    # the bound) or exact (taken as known)
+    inputs: uncertain
     n_starts: 4  # starts of each fit (the default loop, then random within the bounds)
     max_relative_se: 0.3  # bound's relative SE above which a quantity is not identifiable
     bin_width: 0.02  # relative width of the periodogram's pooling bins

@@ -91,6 +91,33 @@ def test_the_fit_of_a_continuous_body_finds_its_stiffness_within_the_bound(conti
     assert set(free["n_starts"]) == {1} and set(free["best_start"]) == {0}
 
 
+def test_uncertain_inputs_widen_only_the_fits_given_them(continuous_lean):
+    # a population 1/wn known to 0.01 s and a body to 1 %, 2 % and 5 %: the population
+    # and anthropometric fit's SEs include them, its bound is the design's with them so
+    # known; a fit given the truth is untouched
+    fits = [_fit("3x100_truth", 3, 100.0, "truth", "truth"),
+            _fit("3x100_pop", 3, 100.0, "population", "anthropometric")]  # fmt: skip
+    sd = {"inv_omega_n": 0.01, "m": 0.01, "h": 0.02, "shape": 0.05}
+    exact = fit_ml(SUBJECT, "white", continuous_lean, fits=fits, laser_sd=1e-5, **OPTIONS)
+    wide = fit_ml(SUBJECT, "white", continuous_lean, fits=fits, laser_sd=1e-5,
+                  input_sd=sd, **OPTIONS)  # fmt: skip
+    pd.testing.assert_frame_equal(exact[exact["fit"] == "3x100_truth"],
+                                  wide[wide["fit"] == "3x100_truth"])  # fmt: skip
+    assert (exact["se"] == exact["se_data"]).all()
+    e, w = (t[t["fit"] == "3x100_pop"].set_index("quantity") for t in (exact, wide))
+    pd.testing.assert_series_equal(e["estimate"], w["estimate"])  # the estimates stay
+    pd.testing.assert_series_equal(e["se"], w["se_data"], check_names=False)
+    # the body's error moves K + Kp by about 3 % (m g h's 2.2 % and I's 6.5 %), more
+    # than its own SE from 3 x 100 s (2.7 %); the torque noise's level (0.8 %) by 6.5 %
+    for q, factor in (("k_plus_kp", 1.3), ("sd_n3", 3.0)):
+        assert w.loc[q, "se"] > factor * w.loc[q, "se_data"]
+        assert w.loc[q, "crlb_se"] > factor * e.loc[q, "crlb_se"]
+        assert w.loc[q, "ci_low"] < e.loc[q, "ci_low"] < e.loc[q, "ci_high"] < w.loc[q, "ci_high"]
+    with pytest.raises(TypeError, match="input_sd must be a mapping"):
+        fit_ml(SUBJECT, "white", continuous_lean, fits=fits, laser_sd=1e-5, input_sd=0.01,
+               **OPTIONS)  # fmt: skip
+
+
 def test_each_fit_holds_what_its_design_hold_and_body_say(monkeypatch, continuous_lean):
     calls = []
     real = ml.fit_whittle

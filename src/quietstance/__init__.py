@@ -224,6 +224,9 @@ Identification (:mod:`quietstance.identification`)
    identification.whittle_joint.whittle_crlb_joint  -- bound of a lean-and-torque design
    identification.whittle_joint.JOINT_PARAMETERS    -- the joint fit's parameters
    identification.whittle_joint_data.pendulum_factor   -- a rigid pendulum's torque per lean, P(f)
+   identification.whittle_inputs.input_uncertainty   -- held inputs' uncertainty: SEs, bound
+   identification.whittle_inputs.InputUncertainty    -- the inputs' sensitivity, plug-in SEs, bound
+   identification.whittle_inputs.BODY_INPUTS         -- the body's inputs: m, h and the shape
    identification.grid_fits.fit_delayed_pid_grid     -- model 2 over a sensor-noise grid
    identification.grid_fits.fit_delay_free_grid      -- model 1 over a sensor-noise grid
    identification.grid_fits.scan_inv_omega_n         -- 1/wn by fit, one pass

@@ -245,6 +245,7 @@ identification:
     fits:  # tiny: the shared small run stays quick
       - {name: 2x40_truth, n_trials: 2, duration: 40.0, hold: truth, body: truth}
       - {name: 1x20_population, n_trials: 1, duration: 20.0, hold: population, body: anthropometric}
+    inputs: uncertain
     n_starts: 1
     max_relative_se: 0.3
     bin_width: 0.02

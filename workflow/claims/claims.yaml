@@ -666,7 +666,7 @@
   paper_value: "<= 1.5"
   ours: {table: results/identification/tables/ml_summary.csv, select: {identifiable: true}, column: spread_to_crlb, reduce: max}
   criterion: {below: 1.5}
-  reason: "met in every calibration cell (tau and 1/wn held at the truth, the true body: next claim); the population fits hold 1/wn at 0.1 s (the subjects' SD 0.01 s) and take the anthropometric body, which biases the white design's torque-noise level and K + Kp by several of their tiny bounds: misspecification, not the estimator"
+  reason: "met in every calibration cell (next claim) and every population and HBEDB-like cell but one: Ki under the coloured noise with 1/wn held at the population's, whose spread is two subjects' (errors of 5 and 3 bounds, their own SEs 3 and 10 times their bounds, so their intervals cover). Those fits' bound includes what their inputs miss by (identification.ml.inputs: 1/wn's population spread, the anthropometric body's errors); taken as exact (the earlier reading) the white design's torque-noise level spread 11 bounds"
 - id: ident_ml_spread_within_bound_calibration
   paper: Identification (ours)
   where: issue 22, point 4
@@ -681,7 +681,7 @@
   paper_value: ">= 0.90"
   ours: {table: results/identification/tables/ml_summary.csv, select: {identifiable: true}, column: coverage, reduce: min}
   criterion: {above: 0.90}
-  reason: "the population fits' held 1/wn and anthropometric body bias the white design's torque-noise level (bound 0.5 %) and K + Kp (1.1 %): their intervals then miss the truth; the calibration fits cover 0.90 or more"
+  reason: "Ki (white noise, its lowest periodogram ordinate biases it by -0.5 SE: 0.90 over 400 draws, bench/whittle_calibration.py) and the sensor noise's SD cover 0.88 of 50 (exact 95 % interval [0.76, 0.95]); with the population's inputs taken as exact (identification.ml.inputs: exact) the torque-noise level covered 0.14 and K + Kp 0.52, now 0.98 and 1.00 (0.94-0.95 over 400 people, bench/whittle_input_calibration.py)"
 - id: ident_ml_coverage_high
   paper: Identification (ours)
   where: issue 22, point 4
@@ -689,7 +689,7 @@
   paper_value: "<= 0.98"
   ours: {table: results/identification/tables/ml_summary.csv, select: {identifiable: true}, column: coverage, reduce: max}
   criterion: {below: 0.98}
-  reason: "over-coverage (1.00) where the fit beats the bound (spread 0.3-0.75 of it): the Cramer-Rao bound is an unconstrained estimator's, and the fit keeps B and Kp >= 0, which binds in most fits"
+  reason: "over-coverage (1.00 of 50, exact interval [0.93, 1.00]) where B >= 0 binds: a Wald interval then loses its miss on one side, covering about 0.975 (K, Kd, B + Kd 0.97-0.98 +- 0.01 over 400 draws under white noise, bench/whittle_calibration.py); under the coloured noise Kd covers 1.00 over 300 draws, B being unidentified and held at 0 in most fits. The population fits, their intervals widened by their inputs' uncertainty, cover 1.00 over the cohort's 50 bodies, which miss the regression by less than the population's SDs (m g h 1.87 % for 2.24 %), and 0.94-0.95 over 400 people"
 
 # --------------------------------- COP measures (ours): the two published references
 # Issue 23's references, judged on the shipped HBEDB sample's 60 trials

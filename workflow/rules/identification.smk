@@ -25,12 +25,24 @@ IDENTIFY_KEYS = (
     "identifiable_se",
 )
 # the ML fits' keys the identify job reads (the targets are ml_summarise's)
-ML_FIT_KEYS = ("fits", "n_starts", "max_relative_se", "bin_width", "taper")
+ML_FIT_KEYS = ("fits", "inputs", "n_starts", "max_relative_se", "bin_width", "taper")
 # the population's 1/wn the "population" fits hold: the cohort groups' mean, by size
 POPULATION_INV_OMEGA_N = sum(
     float(g["n"]) * float(g["gains"]["inv_omega_n"][0])
     for g in MASANI_EXP["groups"].values()
 ) / sum(float(g["n"]) for g in MASANI_EXP["groups"].values())
+# and its spread: the SD of 1/wn over the cohort, the groups' SDs and means pooled
+POPULATION_INV_OMEGA_N_SD = (
+    sum(
+        float(g["n"])
+        * (
+            float(g["gains"]["inv_omega_n"][1]) ** 2
+            + (float(g["gains"]["inv_omega_n"][0]) - POPULATION_INV_OMEGA_N) ** 2
+        )
+        for g in MASANI_EXP["groups"].values()
+    )
+    / sum(float(g["n"]) for g in MASANI_EXP["groups"].values())
+) ** 0.5
 
 
 scattergather:
@@ -119,6 +131,14 @@ rule identification_synthetic_identify:
         noise_taus=[float(t) for t in MASANI_EXP["noise_time_constants"]],
         ml=plain({k: IDENT["ml"][k] for k in ML_FIT_KEYS}),
         population_inv_omega_n=float(POPULATION_INV_OMEGA_N),
+        # what the population and anthropometric fits' inputs miss by (ml.inputs)
+        input_sd={
+            "inv_omega_n": float(POPULATION_INV_OMEGA_N_SD),
+            **{
+                name: float(MASANI_EXP["body"]["deviation_sd"][key])
+                for name, key in (("m", "m"), ("h", "h"), ("shape", "k"))
+            },
+        },
     script:
         "../scripts/identification_synthetic_identify.py"
 

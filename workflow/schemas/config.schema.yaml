@@ -1252,6 +1252,23 @@ properties:
               - {name: 5x300_population, n_trials: 5, duration: 300.0, hold: population, body: anthropometric}
               - {name: 5x300_free, n_trials: 5, duration: 300.0, hold: free, body: truth}
               - {name: hbedb_3x60, n_trials: 3, duration: 60.0, hold: population, body: anthropometric}
+          inputs:
+            description: >
+              How the fits read what they are given rather than estimate; not from the
+              paper. "uncertain" (default): a population fit's held 1/wn is the
+              population's (its SD the cohort groups' spread of 1/wn about their pooled
+              mean, masani2014.experiment.groups) and an anthropometric body misses the
+              subject's by the cohort's own errors (masani2014.experiment.body.
+              deviation_sd: m, h and the shape I / (m h^2)); those fits' SEs and
+              intervals include that uncertainty (the plug-in covariance, the delta
+              method: identification.whittle_inputs.input_uncertainty), and their bound
+              is the design's with those inputs so known (a van Trees bound). The
+              torque-noise level and K + Kp scale with m g h: a 2 % error in it is two
+              of K + Kp's SEs from 5 x 300 s, so intervals that take the body as exact
+              cover the truth in about half the subjects. "exact": the inputs taken as
+              known (the earlier reading, for the record).
+            enum: [uncertain, exact]
+            default: uncertain
           n_starts:
             description: >
               Starts of each fit, the best likelihood kept (all reported: the winning

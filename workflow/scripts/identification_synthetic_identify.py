@@ -60,6 +60,7 @@ ml_common = {
     "taper": float(ml["taper"]),
     "seed": int(s["seed"]),
     "recording": s["recording"],
+    "input_sd": dict(p.input_sd) if ml["inputs"] == "uncertain" else None,
 }
 simulation = {
     k: common[k]

@@ -27,6 +27,12 @@ Beside every estimate, the Cramer-Rao SE of the same design at the subject's tru
 (:func:`~quietstance.identification.whittle_bound.whittle_crlb`, the true body, the same
 free parameters): what no unbiased estimator can beat, and what the estimate's spread
 over the cohort is compared with (:func:`.ml_tables.ml_summary`).
+
+A fit given inputs it does not estimate (the population's 1/wn, an anthropometric body)
+may be told how well they are known (``input_sd``): its SEs and intervals then include
+that uncertainty, and its bound is the design's with the inputs so known
+(:func:`~quietstance.identification.whittle_inputs.input_uncertainty`); the estimates
+are the same.
 """
 
 from __future__ import annotations
@@ -40,7 +46,9 @@ import pandas as pd
 from ..._checks import array, integer, real, trials
 from ...identification.whittle import fit_whittle
 from ...identification.whittle_bound import COMBINATIONS, SingularInformationError, whittle_crlb
-from ...identification.whittle_spectrum import PARAMETERS
+from ...identification.whittle_inputs import BODY_INPUTS, input_uncertainty
+from ...identification.whittle_search import Z95
+from ...identification.whittle_spectrum import LOG_PARAMETERS, PARAMETERS
 from ...models.body import anthropometry
 from ...rng import make_rng
 from .ml_tables import FIT_KEYS
@@ -66,6 +74,7 @@ ML_COLUMNS = [
     "quantity",
     "estimate",
     "se",
+    "se_data",
     "ci_low",
     "ci_high",
     "true",
@@ -167,6 +176,7 @@ def fit_ml(
     taper: float,
     seed: int,
     recording: Mapping[str, Any] = LAB,
+    input_sd: Mapping[str, float] | None = None,
 ) -> pd.DataFrame:
     """Fit one subject's recorded lean by Whittle under each configured fit, beside the bound.
 
@@ -209,15 +219,25 @@ def fit_ml(
     recording : mapping, default :data:`.synthetic.LAB`
         How ``thetas`` were recorded (:func:`.synthetic.simulate_subject`): the lab's
         low-pass applied at 1 / ``dt``, or none for ``sampled``.
+    input_sd : mapping, optional
+        The uncertainty of what a fit is given rather than estimates: ``inv_omega_n``
+        (s), the population's spread of 1/wn, for the ``population`` fits, and the
+        body's relative SDs ``m``, ``h`` and ``shape`` for the ``anthropometric`` ones
+        (:func:`~quietstance.identification.whittle_inputs.input_uncertainty`). Their
+        SEs and intervals then include it (plug-in, delta method), and their bound is
+        the design's with those inputs known to within it. None (default): the inputs
+        are taken as exact.
 
     Returns
     -------
     DataFrame
         Columns :data:`ML_COLUMNS`: one row per (fit, free parameter or combination
         with a free part), under the study's quantity names (``k_plus_kp``,
-        ``b_plus_kd``): the estimate, its SE and 95 % interval from the Whittle
-        information at the estimate, the truth, ``error_pct`` = 100 (estimate / true
-        - 1) (NaN at a zero truth), the bound's SE and relative SE at the truth,
+        ``b_plus_kd``): the estimate, its SE and 95 % interval (from the Whittle
+        information at the estimate, widened by ``input_sd`` where the fit is given
+        uncertain inputs), ``se_data`` (the information's alone), the truth,
+        ``error_pct`` = 100 (estimate / true - 1) (NaN at a zero truth), the bound's SE
+        and relative SE at the truth (its inputs known as the fit knows them),
         ``status`` ("identified" or "not identifiable", the fit's own reading of its SE
         against ``max_relative_se``), ``converged``, ``at_bound`` (the parameter, or a
         part of the sum, ended at a bound), ``n_starts``, ``best_start`` (the winning
@@ -263,6 +283,9 @@ def fit_ml(
     white_sd_n3 = real("white_sd_n3", white_sd_n3, minimum=0)
     laser_sd = real("laser_sd", laser_sd, minimum=0)
     population = real("population_inv_omega_n", population_inv_omega_n, minimum=0, strict=True)
+    if input_sd is not None and not isinstance(input_sd, Mapping):
+        raise TypeError(f"input_sd must be a mapping of input to SD or None; got {input_sd!r}")
+    input_sd = dict(input_sd or {})
     options = {
         "n_starts": integer("n_starts", n_starts, minimum=1),
         "max_relative_se": real("max_relative_se", max_relative_se, minimum=0, strict=True),
@@ -315,6 +338,10 @@ def fit_ml(
             if spec["body"] == "truth"
             else anthropometry(float(subject["mass"]), float(subject["height"]))
         )
+        # what the fit is given, and how well it is known (none: taken as exact)
+        given = {"inv_omega_n"} if hold == "population" else set()
+        given |= set(BODY_INPUTS) if spec["body"] == "anthropometric" else set()
+        inputs = {k: v for k, v in input_sd.items() if k in given}
         label = {
             "id": subject["id"],
             "group": subject["group"],
@@ -346,40 +373,50 @@ def fit_ml(
         except SingularInformationError as err:  # the data's verdict: a row says so
             rows += _failed(label, free, truth, f"fit: {err}")
             continue
+        design_of = dict(noise_taus=taus, max_relative_se=options["max_relative_se"],
+                         **lab_filter)  # fmt: skip
+        true_params = {p: truth[p] for p in PARAMETERS}
+        free_fit, note = fit.bound.free, ""
         try:
-            bound = whittle_crlb(
-                {p: truth[p] for p in PARAMETERS},
-                fs,
-                true_body,
-                [duration],
-                n_trials,
-                free=fit.bound.free,
-                noise_taus=taus,
-                max_relative_se=options["max_relative_se"],
-                **lab_filter,
-            )
-            crlb, crlb_rel, note = bound.se, bound.relative_se, ""
+            if inputs:  # the bound of the design whose inputs are known as the fit's are
+                bound = input_uncertainty(true_params, fs, true_body, [duration], n_trials,
+                                          free=free_fit, inputs_sd=inputs,
+                                          **design_of).prior  # fmt: skip
+            else:
+                bound = whittle_crlb(true_params, fs, true_body, [duration], n_trials,
+                                     free=free_fit, **design_of)  # fmt: skip
+            crlb, crlb_rel = bound.se, bound.relative_se
         except SingularInformationError as err:
             crlb, crlb_rel, note = {}, {}, f"bound: {err}"
+        reading = fit.bound
+        if inputs:  # the fit's SEs widened by its inputs' uncertainty (plug-in)
+            try:
+                reading = input_uncertainty(fit.estimates, fs, body, [duration], n_trials,
+                                            free=free_fit, inputs_sd=inputs,
+                                            covariance=fit.bound.covariance,
+                                            at_bound=fit.at_bound, **design_of).plugin  # fmt: skip
+            except SingularInformationError as err:
+                note = f"{note}; inputs: {err}".lstrip("; ")
         best = int(np.argmax([s["log_likelihood"] for s in fit.starts]))
-        for q, se in fit.bound.se.items():
+        for q, se_data in fit.bound.se.items():
             name = STUDY_NAMES.get(q, q)
             parts = COMBINATIONS.get(q, (q,))
             true, estimate = truth[name], fit.estimates[q]
-            low, high = fit.ci95[q]
+            low, high = _interval(q, estimate, reading.se[q], reading.relative_se[q])
             rows.append(
                 label
                 | {
                     "quantity": name,
                     "estimate": estimate,
-                    "se": se,
+                    "se": reading.se[q],
+                    "se_data": se_data,
                     "ci_low": low,
                     "ci_high": high,
                     "true": true,
                     "error_pct": 100.0 * (estimate / true - 1.0) if true else np.nan,
                     "crlb_se": crlb.get(q, np.nan),
                     "crlb_relative_se": crlb_rel.get(q, np.nan),
-                    "status": "identified" if fit.bound.identifiable[q] else "not identifiable",
+                    "status": "identified" if reading.identifiable[q] else "not identifiable",
                     "converged": fit.converged,
                     "at_bound": any(p in fit.at_bound for p in parts),
                     "n_starts": len(fit.starts),
@@ -388,6 +425,14 @@ def fit_ml(
                 }
             )
     return pd.DataFrame(rows, columns=ML_COLUMNS)
+
+
+def _interval(q: str, value: float, se: float, relative_se: float) -> tuple[float, float]:
+    """Return the 95 % Wald interval of ``q``: an SD's from its logarithm's (positive)."""
+    if q in LOG_PARAMETERS:
+        with np.errstate(over="ignore"):  # an SD the data do not bound: (0, inf)
+            return value * np.exp(-Z95 * relative_se), value * np.exp(Z95 * relative_se)
+    return value - Z95 * se, value + Z95 * se
 
 
 def _failed(
