@@ -203,7 +203,10 @@ def plot_coverage(
         low, high = (float(v) for v in coverage)
         top.axhspan(low, high, color="0.85", zorder=0, label=f"coverage target {low:g}-{high:g}")
         top.axhline(0.95, color="k", lw=0.8, ls="--", label="nominal 0.95; ratio 1")
-        top.set_ylim(-0.02, 1.02)
+        # the axis from a little below the lowest interval (at most 0.7) to 1: the target
+        # band readable, every point shown
+        lowest = np.nanmin(summary["coverage_low"].to_numpy(float), initial=1.0)
+        top.set_ylim(min(0.7, np.floor((lowest - 0.02) * 20) / 20), 1.02)
         top.set_title(f"{design} noise: coverage of ML's 95 % intervals", fontsize=9, loc="left")
         bottom.set_yscale("log")
         bottom.axhline(1.0, color="k", lw=0.8, ls="--")
