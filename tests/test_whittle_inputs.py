@@ -18,7 +18,8 @@ from continuous_body import AVERAGE, MASANI, simulate_lab
 
 from quietstance.identification.whittle import fit_whittle
 from quietstance.identification.whittle_bound import whittle_crlb
-from quietstance.identification.whittle_inputs import input_uncertainty
+from quietstance.identification.whittle_inputs import _with_body, input_uncertainty
+from quietstance.identification.whittle_spectrum import SpectrumModel
 
 FS, H = 100.0, 5e-4  # the recording's rate and the oracle's step
 LOWPASS = {"cutoff_hz": 10.0, "order": 4, "zero_phase": True}
@@ -109,6 +110,21 @@ def test_scaling_the_body_and_every_torque_together_leaves_the_lean_unchanged():
     data = whittle_crlb(est, FS, AVERAGE, [300.0] * 5, free=free, **REC)
     assert u.plugin.relative_se["k+kp"] > 2 * data.relative_se["k+kp"]
     assert 0.015 < u.plugin.relative_se["k+kp"] < 0.04
+
+
+@pytest.mark.parametrize("channel", ["lean", "torque"])
+def test_a_model_moved_to_another_body_is_a_new_model_of_it(channel):
+    f = np.linspace(0.01, 20.0, 400)
+    const = dict(fs=FS, noise_taus=np.array([100.0, 100.0, 0.25]), lowpass=(10.0, 4, 2),
+                 filter_rate=1 / H, n_alias=3, derivative_n=np.inf, channel=channel)  # fmt: skip
+    p = TRUTH | {"sd_n1": 0.005, "sd_n2": 4.5, "sd_n3": 0.2, "sd_sensor": 0.05}
+    base = SpectrumModel(f, mgh=491.3, inertia=55.2, **const)
+    moved = _with_body(base, 500.0, 60.0)
+    fresh = SpectrumModel(f, mgh=500.0, inertia=60.0, **const)
+    for a, b in zip(moved.spectrum_and_gradient(p, ["k", "sd_n2"]),
+                    fresh.spectrum_and_gradient(p, ["k", "sd_n2"]), strict=True):  # fmt: skip
+        np.testing.assert_allclose(a, b, rtol=1e-12)
+    assert base.spectrum_and_gradient(p, [])[0][0] != fresh.spectrum_and_gradient(p, [])[0][0]
 
 
 @pytest.mark.parametrize("name", ["inv_omega_n", "tau"])

@@ -33,6 +33,7 @@ differences of the model's spectrum in log(m g h) and log I (step 1e-4).
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -94,6 +95,24 @@ class InputUncertainty:
     input_covariance: FloatArray
     plugin: WhittleBound
     prior: WhittleBound
+
+
+def _with_body(model: SpectrumModel, mgh: float, inertia: float) -> SpectrumModel:
+    """Return ``model`` with another body, its filter weights and alias grid kept.
+
+    They cost most of a model's set-up; the pendulum's terms (the plant, the torque
+    channel's noise factor |m g h - I s^2|^2) are recomputed. A test checks the result
+    against a new model of that body.
+    """
+    out = copy.copy(model)
+    out.mgh, out.inertia = mgh, inertia
+    out.plant = inertia * model.s**2 - mgh
+    if model.channel == "torque":
+        old = np.abs(model.mgh - model.inertia * model.s**2) ** 2
+        out.noise_shape = model.noise_shape * (np.abs(mgh - inertia * model.s**2) ** 2 / old)
+    elif model.channel != "lean":  # pragma: no cover - the cross channel is the joint fit's
+        raise ValueError(f"no body move for channel {model.channel!r}")
+    return out
 
 
 def _inputs(inputs_sd: Mapping[str, Any], free: tuple[str, ...]) -> tuple[dict, dict]:
@@ -239,7 +258,9 @@ def input_uncertainty(
         for key in ("mgh", "inertia"):
             logs = []
             for sign in (1.0, -1.0):
-                moved = SpectrumModel(f, **(const | {key: const[key] * np.exp(sign * _STEP)}))
+                body_at = {"mgh": const["mgh"], "inertia": const["inertia"]}
+                body_at[key] *= np.exp(sign * _STEP)
+                moved = _with_body(model, **body_at)
                 logs.append(np.log(moved.spectrum_and_gradient(values, ())[0]))
             derivs.append((logs[0] - logs[1]) / (2 * _STEP))
         rows.append(np.array(derivs))
