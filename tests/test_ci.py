@@ -114,8 +114,12 @@ def test_every_ci_step_runs_verbatim_in_a_fresh_clone(small_run, tmp_path):
     proc = _bash(step["run"] + " --collect-only -q -n 0", clone)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     assert " tests collected" in proc.stdout
-    # the reproduce job: every step verbatim
+    # the reproduce job: every step verbatim (the browser step needs a browser: a machine
+    # without one runs every other step and then skips, as tests/test_docs.py does)
+    browser = any(map(shutil.which, ("chromium", "chromium-browser", "google-chrome")))
     for step in run_steps("reproduce"):
+        if "check_site.py" in step["run"] and not browser:
+            continue
         proc = _bash(step["run"], clone)
         assert proc.returncode == 0, (
             f"{step['name']}:\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}"
@@ -129,3 +133,6 @@ def test_every_ci_step_runs_verbatim_in_a_fresh_clone(small_run, tmp_path):
     assert "| rule |" in table and "masani2014_simulation_simulate" in table
     assert "<html" in (clone / "results/report.html").read_text()[:2000].lower()
     assert (clone / "results/docs/index.html").exists()
+    if not browser:
+        pytest.skip("Chromium is not installed (apt-get install chromium): every CI step "
+                    "but the browser check ran")  # fmt: skip
