@@ -5,7 +5,9 @@ Oracles independent of the formulas: refits of the fine-step RK4 oracle's lean
 response to its input, against J = -F_tt^-1 F_tu); the lean spectrum's exact invariance
 under scaling the body and every torque together (J's body columns, summed, are the
 estimates themselves); and the bound's two limits, the input known (its SD -> 0) and
-free (-> inf), against :func:`whittle_crlb`.
+free (-> inf), against :func:`whittle_crlb`. A lean computed from the oracle's COP
+by the plate's low-pass COM estimate, refitted with the body moved, checks the data's
+part of J (``lean_from_torque``).
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from quietstance.identification.whittle import fit_whittle
 from quietstance.identification.whittle_bound import whittle_crlb
 from quietstance.identification.whittle_inputs import _with_body, input_uncertainty
 from quietstance.identification.whittle_spectrum import SpectrumModel
+from quietstance.posturography.com import com_by_lowpass
 
 FS, H = 100.0, 5e-4  # the recording's rate and the oracle's step
 LOWPASS = {"cutoff_hz": 10.0, "order": 4, "zero_phase": True}
@@ -110,6 +113,47 @@ def test_scaling_the_body_and_every_torque_together_leaves_the_lean_unchanged():
     data = whittle_crlb(est, FS, AVERAGE, [300.0] * 5, free=free, **REC)
     assert u.plugin.relative_se["k+kp"] > 2 * data.relative_se["k+kp"]
     assert 0.015 < u.plugin.relative_se["k+kp"] < 0.04
+
+
+@functools.cache
+def _plate_cops() -> tuple[np.ndarray, ...]:
+    """Three 300 s trials of the oracle's COP (its whole ankle torque over M g), with a
+    force plate's white noise."""
+    out = []
+    for seed in (21, 22, 23):
+        _, torque = simulate_lab(300.0, fs=FS, h=H, disturbance_psd=2.25, seed=seed,
+                                 measured_disturbance=True)  # fmt: skip
+        noise = 2e-5 * np.random.default_rng(seed + 500).standard_normal(torque.size)
+        out.append(torque / (AVERAGE["m"] * 9.81) + noise)
+    return tuple(out)
+
+
+def _plate_fit(body: dict):
+    """The Whittle fit of the lean the plate's low-pass COM estimate gives with ``body``."""
+    w0 = np.sqrt(body["m"] * 9.81 * body["h"] / body["inertia"])
+    leans = [com_by_lowpass(cop, FS, w0) / body["h"] for cop in _plate_cops()]
+    return fit_whittle(leans, FS, body, fixed=HELD, start=MASANI, n_starts=1, **REC)
+
+
+def test_a_lean_from_the_plate_moves_with_the_body_as_lean_from_torque_says():
+    # the lean is the COP through the body's own filter: a heavier or wider body moves the
+    # data and the model, and the refits follow J with the data's part, not without it
+    base = _plate_fit(AVERAGE)
+    kw = dict(free=base.bound.free, inputs_sd=BODY_SD, covariance=base.bound.covariance, **REC)
+    args = (base.estimates, FS, AVERAGE, [300.0] * 3)
+    plate = input_uncertainty(*args, lean_from_torque=True, **kw)
+    model_only = input_uncertainty(*args, **kw)
+    for col, key, step in ((0, "m", 0.01), (1, "inertia", 0.02)):  # log m g h, log I
+        moved = _plate_fit(AVERAGE | {key: AVERAGE[key] * np.exp(step)})
+        for i, name in enumerate(("k", "kp", "ki", "kd")):  # the gains (SDs take the scale)
+            se = np.sqrt(base.bound.covariance[i, i]) / step
+            got = _change(moved, base, name) / step
+            want, wrong = plate.sensitivity[i, col], model_only.sensitivity[i, col]
+            assert abs(got - want) < 0.05 * se + 0.03 * abs(want), (key, name)
+            if name in ("k", "kp"):
+                assert abs(got - wrong) > 0.15 * se + 0.1 * abs(got), (key, name)
+    with pytest.raises(ValueError, match="lean_from_torque needs channel 'lean'"):
+        input_uncertainty(*args, lean_from_torque=True, **(kw | {"channel": "torque"}))
 
 
 @pytest.mark.parametrize("channel", ["lean", "torque"])

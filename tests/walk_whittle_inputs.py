@@ -25,6 +25,7 @@ VALID = {
         channel="lean",
         skip_lowest=0,
         covariance=np.eye(3),
+        lean_from_torque=False,
     ),
 }
 

@@ -29,6 +29,14 @@ and the shape k = I / (m h^2) (independent errors, as an anthropometric regressi
 m g h and I then err together: log(m g h) = dm + dh, log I = dm + 2 dh + dk). The
 spectrum depends on the body through m g h and I only; their derivatives are central
 differences of the model's spectrum in log(m g h) and log I (step 1e-4).
+
+A lean computed from a force plate with the same body (the gravity-line filter,
+theta = T / (m g h + I w^2) up to a constant) moves with the body too: its periodogram
+is the torque's over |m g h + I w^2|^2, so the fit's score moves by the data as well as
+by the model. With ``lean_from_torque`` the body's columns of F_tu use the log spectrum
+of the torque the model implies, S |m g h + I w^2|^2, in place of S's (the lean fit is
+the torque fit of that spectrum; the lean's constant scale, m / M over h, is absorbed by
+the noise SDs and moves no gain).
 """
 
 from __future__ import annotations
@@ -164,6 +172,7 @@ def input_uncertainty(
     skip_lowest: int = 0,
     covariance: ArrayLike | None = None,
     at_bound: Sequence[str] = (),
+    lean_from_torque: bool = False,
 ) -> InputUncertainty:
     """Return the held inputs' effect on a Whittle fit: sensitivity, plug-in SEs, bound.
 
@@ -204,6 +213,11 @@ def input_uncertainty(
         as the inputs move a little, so their rows of J are 0 and the others' come from
         the information without them (the constrained estimate's sensitivity; B held at
         0 moves Kd by a third of what a free B would).
+    lean_from_torque : bool, default False
+        The lean was computed from the torque with the fit's body (a force plate's
+        low-pass COM estimate, ``channel`` "lean"): the data move with the body (the
+        module doc). False: the data do not depend on the body (a laser's lean, a
+        torque).
 
     Returns
     -------
@@ -238,6 +252,10 @@ def input_uncertainty(
     const, free, max_rel = _setup(fs, body, noise_taus, lowpass, filter_rate, n_alias,
                                   derivative_n, free, max_relative_se, channel)  # fmt: skip
     held, body_sd = _inputs(inputs_sd, free)
+    if not isinstance(lean_from_torque, (bool, np.bool_)):
+        raise TypeError(f"lean_from_torque must be a bool; got {lean_from_torque!r}")
+    if lean_from_torque and channel != "lean":
+        raise ValueError(f"lean_from_torque needs channel 'lean'; got channel {channel!r}")
     for name in free:
         if name in LOG_PARAMETERS and values[name] <= 0:
             raise ValueError(f"params['{name}'] must be > 0 to be free (fitted as its log)")
@@ -263,6 +281,10 @@ def input_uncertainty(
                 moved = _with_body(model, **body_at)
                 logs.append(np.log(moved.spectrum_and_gradient(values, ())[0]))
             derivs.append((logs[0] - logs[1]) / (2 * _STEP))
+        if lean_from_torque:  # d log |m g h + I w^2|^2 by log m g h and log I
+            stiff = (2 * np.pi * f) ** 2 * const["inertia"]
+            derivs[0] = derivs[0] + 2 * const["mgh"] / (const["mgh"] + stiff)
+            derivs[1] = derivs[1] + 2 * stiff / (const["mgh"] + stiff)
         rows.append(np.array(derivs))
         inputs += ["log_mgh", "log_inertia"]
         n = sigma.shape[0]
