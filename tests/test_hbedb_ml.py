@@ -25,6 +25,7 @@ from quietstance.studies.identification.realdata_ml import (
     hbedb_ml_units,
 )
 from quietstance.studies.identification.realdata_ml_plots import plot_realdata_ml
+from quietstance.studies.identification.realdata_ml_rows import SOURCES
 from quietstance.studies.identification.realdata_ml_tables import (
     identifiability_note,
     identifiability_summary,
@@ -170,7 +171,7 @@ def _write_trial(path: Path, theta, torque, body, seed):
 
 
 @pytest.fixture(scope="module")
-def continuous_hbedb(tmp_path_factory):
+def continuous_folder(tmp_path_factory):
     """Subject 1's metadata, three 300-s trials of Masani's loop under his coloured
     motor (n2: 4.5 N m, 100 s) and torque (n3: 0.2 N m, 0.25 s) noises, simulated at
     0.5 ms and sampled at 100 Hz, then filtered and written as the authors did."""
@@ -185,14 +186,26 @@ def continuous_hbedb(tmp_path_factory):
                                      ou_torque=(0.2, 0.25), measured_disturbance=True,
                                      lowpass_hz=None, seed=k)  # fmt: skip
         _write_trial(folder / f"data/BDS{k:05d}.txt.gz", theta, torque, body, seed=100 + k)
-    db = open_hbedb(folder)
-    table = fit_hbedb_ml(db, hbedb_ml_units(db), signals=["torque", "lean"],
-                         readings=["population"], trial_readings=[], tau=0.08,
-                         inv_omega_n=0.1, noise_taus=[100.0, 100.0, 0.25],
-                         lowpass={"cutoff_hz": 10.0, "order": 4, "zero_phase": True},
-                         com_estimator="lowpass", discard_s=0.5, min_duration=10.0,
-                         starts={"population": 2})  # fmt: skip
-    return table, body
+    return open_hbedb(folder), body
+
+
+FIT = dict(signals=["torque", "lean"], readings=["population"], trial_readings=[], tau=0.08,
+           inv_omega_n=0.1, noise_taus=[100.0, 100.0, 0.25],
+           lowpass={"cutoff_hz": 10.0, "order": 4, "zero_phase": True}, com_estimator="lowpass",
+           discard_s=0.5, min_duration=10.0, starts={"population": 2})  # fmt: skip
+INPUT_SD = {"inv_omega_n": 0.02, "m": 0.01, "h": 0.02, "shape": 0.05}
+
+
+@pytest.fixture(scope="module")
+def continuous_hbedb(continuous_folder):
+    db, body = continuous_folder
+    return fit_hbedb_ml(db, hbedb_ml_units(db), **FIT), body
+
+
+@pytest.fixture(scope="module")
+def continuous_hbedb_uncertain(continuous_folder):
+    db, _ = continuous_folder
+    return fit_hbedb_ml(db, hbedb_ml_units(db), input_sd=INPUT_SD, **FIT)
 
 
 def test_the_torque_reading_recovers_the_continuous_bodys_loop(continuous_hbedb):
@@ -232,6 +245,59 @@ def test_stiffness_and_damping_are_given_over_m_g_h_and_nothing_bare(continuous_
     assert table.loc[~table["quantity"].isin(list(NORMALISED)), "normalised_estimate"].isna().all()
     bare = table[table["status"] == "not identifiable"]
     assert bare[["estimate", "ci_low", "ci_high"]].isna().all().all() and len(bare) > 0
+
+
+def test_inputs_known_only_so_well_widen_the_intervals_by_their_effects(
+    continuous_hbedb, continuous_hbedb_uncertain
+):
+    exact, _ = continuous_hbedb
+    wide = continuous_hbedb_uncertain
+    key = ["signal", "quantity"]
+    both = exact.merge(wide, on=key, suffixes=("_exact", ""))
+    ok = both[both["status"] == "identified"]
+    # the estimates are the fit's; its own SE is the exact fit's, the inputs add to it
+    np.testing.assert_allclose(ok["estimate"], ok["estimate_exact"], rtol=1e-12)
+    np.testing.assert_allclose(ok["se_data"], ok["se_exact"], rtol=1e-9)
+    np.testing.assert_allclose(exact["se_data"], exact["se"], equal_nan=True)
+    assert exact[[f"input_{s}" for s in SOURCES]].isna().all().all()
+    effects = ok[[f"input_{s}" for s in SOURCES]].to_numpy()
+    np.testing.assert_allclose(ok["se"] ** 2, ok["se_data"] ** 2 + (effects**2).sum(axis=1),
+                               rtol=1e-6)  # fmt: skip
+    # the population's 1/wn (0.02 s) and the body move the total stiffness most
+    for signal in ("torque", "lean"):
+        r = ok[(ok["signal"] == signal) & (ok["quantity"] == "k+kp")].iloc[0]
+        assert r["se"] > 1.5 * r["se_data"], signal
+        assert r["ci_high"] - r["ci_low"] == pytest.approx(2 * 1.959964 * r["se"])
+    # over m g h: the body's m and h move m g h as well; nothing moves 1/wn's effect
+    norm = ok[ok["quantity"].isin(list(NORMALISED))]
+    mgh = norm["mgh"]
+    for src, moves in (("m", 0.01), ("h", 0.02), ("shape", 0.0), ("inv_omega_n", 0.0)):
+        want = (norm[f"input_{src}"] - norm["estimate"] * moves) / mgh
+        np.testing.assert_allclose(norm[f"normalised_input_{src}"], want, rtol=1e-9, atol=1e-15)
+    n_eff = norm[[f"normalised_input_{s}" for s in SOURCES]].to_numpy()
+    n_var = (norm["se_data"] / mgh) ** 2 + (n_eff**2).sum(axis=1)
+    np.testing.assert_allclose(norm["normalised_se"] ** 2, n_var, rtol=1e-6)
+    # eyes "closed" = the same fit: the shared inputs cancel, the data SEs do not
+    pair = wide.assign(vision="Closed")
+    d = vision_differences(pd.concat([wide, pair], ignore_index=True))
+    row = d[(d["signal"] == "torque") & (d["quantity"] == "k+kp")].iloc[0]
+    r = ok[(ok["signal"] == "torque") & (ok["quantity"] == "k+kp")].iloc[0]
+    assert row["se"] == pytest.approx(np.sqrt(2) * r["se_data"] / r["mgh"], rel=1e-9)
+
+
+@pytest.mark.bad_input(
+    "library",
+    "`fit_hbedb_ml`'s `input_sd` with an unknown key (tau), a negative SD, or not a mapping",
+)
+def test_input_sd_is_checked_naming_the_key(continuous_folder):
+    db, _ = continuous_folder
+    units = hbedb_ml_units(db)
+    with pytest.raises(ValueError, match=r"input_sd has unknown key\(s\) \['tau'\]"):
+        fit_hbedb_ml(db, units, input_sd={"tau": 0.01}, **FIT)
+    with pytest.raises(ValueError, match=r"input_sd\['h'\]"):
+        fit_hbedb_ml(db, units, input_sd={"h": -0.02}, **FIT)
+    with pytest.raises(TypeError, match="input_sd must be a mapping"):
+        fit_hbedb_ml(db, units, input_sd=0.02, **FIT)
 
 
 # ------------------------------------------- the summaries, on tables made by hand

@@ -39,15 +39,17 @@ import numpy as np
 import pandas as pd
 
 from ..._checks import array, choice, choices, frame, integer, names, real
-from ...identification.whittle import WhittleFit, fit_whittle
+from ...identification.whittle import fit_whittle
 from ...identification.whittle_bound import SingularInformationError
 from ...identification.whittle_spectrum import PARAMETERS
 from ...models.body import STANDARD_GRAVITY, Anthropometry, anthropometry
 from ...recordings.checks import Plausibility
 from ...recordings.hbedb import HBEDBFolder, hbedb_subjects, read_hbedb_trial
 from ..masani2014.experiment.analysis import estimate_com
+from .realdata_ml_rows import NORMALISED, SOURCES, UNITS, fit_rows, widen
 
-__all__ = ["DEFAULT_STARTS", "NORMALISED", "READINGS", "SIGNALS", "fit_hbedb_ml", "hbedb_ml_units"]
+__all__ = ["DEFAULT_STARTS", "NORMALISED", "READINGS", "SIGNALS", "UNITS", "fit_hbedb_ml",
+           "hbedb_ml_units"]  # fmt: skip
 
 log = logging.getLogger(__name__)
 
@@ -61,24 +63,6 @@ READINGS = ("population", "free")
 
 DEFAULT_STARTS = {"population": 4, "free": 2, "trial": 1}
 """Starts of the pooled fits per reading, and of each trial's fit (from the pooled one)."""
-
-NORMALISED = {"k": "1", "kp": "1", "k+kp": "1", "b": "s", "kd": "s", "b+kd": "s"}
-"""The quantities also given over m g h, and the unit that leaves (stiffness 1, damping s)."""
-
-UNITS = dict(
-    k="N m/rad",
-    b="N m s/rad",
-    kp="N m/rad",
-    ki="N m/(rad s)",
-    kd="N m s/rad",
-    tau="s",
-    inv_omega_n="s",
-    sd_n1="rad",
-    sd_n2="N m",
-    sd_n3="N m",
-    **{"k+kp": "N m/rad", "b+kd": "N m s/rad"},
-)
-"""Each quantity's unit (the sensor noise's is the signal's: rad or N m)."""
 
 
 def hbedb_ml_units(db: HBEDBFolder, subjects: Sequence[str] = ()) -> pd.DataFrame:
@@ -199,68 +183,6 @@ def _robust_fit(data, fs, body, signal, fixed, common, start, n_starts, seed):
     return None, fixed, error
 
 
-def _rows(
-    fit: WhittleFit | None,
-    fixed: Mapping[str, float],
-    held_zero: Sequence[str],
-    error: str,
-    mgh: float,
-    signal: str,
-    base: Mapping[str, Any],
-) -> list[dict]:
-    """Return the tidy rows of one fit: every parameter and combination."""
-    rows = []
-    quantities = [*PARAMETERS, "k+kp", "b+kd"]
-    for q in quantities:
-        unit = UNITS.get(q, "N m" if signal == "torque" else "rad")
-        row = {
-            **base,
-            "quantity": q,
-            "unit": unit,
-            "estimate": np.nan,
-            "se": np.nan,
-            "ci_low": np.nan,
-            "ci_high": np.nan,
-            "relative_se": np.nan,
-            "identifiable": False,
-            "converged": bool(fit.converged) if fit else False,
-            "at_bound": False,
-            "log_likelihood": fit.log_likelihood if fit else np.nan,
-            "held_at_zero": ";".join(held_zero),
-            "error": error,
-        }
-        if q in fixed:
-            row["status"] = "held at zero (fit)" if q in held_zero else "held"
-            row["estimate"] = float(fixed[q])
-        elif fit is None:  # a singular information: the fit cannot tell them apart
-            row["status"] = "singular information" if "singular" in error else "fit failed"
-        else:
-            if q not in fit.bound.se:
-                continue  # a combination of held parameters only
-            ok = bool(fit.bound.identifiable[q])
-            at_bound = q in fit.at_bound
-            row.update(
-                se=fit.bound.se[q],
-                relative_se=fit.bound.relative_se[q],
-                identifiable=ok,
-                at_bound=at_bound,
-            )
-            if at_bound and ok:  # at a constraint: its SE is no interval
-                row.update(status="at bound", estimate=fit.estimates[q], se=np.nan)
-            elif ok:
-                low, high = fit.ci95[q]
-                row.update(status="identified", estimate=fit.estimates[q], ci_low=low, ci_high=high)
-            else:
-                row["status"] = "not identifiable"
-        rows.append(row)
-    for row in rows:
-        norm = NORMALISED.get(row["quantity"])
-        row["normalised_unit"] = norm or ""
-        for col in ("estimate", "se", "ci_low", "ci_high"):
-            row[f"normalised_{col}"] = row[col] / mgh if norm else np.nan
-    return rows
-
-
 def fit_hbedb_ml(
     db: HBEDBFolder,
     units: pd.DataFrame,
@@ -279,6 +201,7 @@ def fit_hbedb_ml(
     max_relative_se: float = 0.3,
     seed: int = 0,
     plausibility: Plausibility | None = None,
+    input_sd: Mapping[str, float] | None = None,
 ) -> pd.DataFrame:
     """Fit the loop by Whittle ML to each unit's pooled trials and to each of its trials.
 
@@ -318,6 +241,11 @@ def fit_hbedb_ml(
         Root seed of the random starts (each fit's from its unit, signal and reading).
     plausibility : Plausibility, optional
         The recordings' bounds.
+    input_sd : mapping of str to float, optional
+        How well the inputs are known (:data:`~.realdata_ml_rows.SOURCES`): the
+        population's 1/wn (s; the ``population`` fits, which hold it) and the body's m, h
+        and shape (relative SDs; every fit). The SEs and intervals then include their
+        error (:mod:`.realdata_ml_rows`); None takes them as exact.
 
     Returns
     -------
@@ -326,13 +254,16 @@ def fit_hbedb_ml(
         ``vision``, ``surface``, ``signal``, ``reading``, ``fit`` ("pooled" or "trial"),
         ``trial`` (its id, or "pooled"), ``n_trials``, ``duration_s`` (each trial's, after
         the cut), ``mgh`` (N m/rad), ``quantity``, ``unit``, ``estimate``, ``se``,
-        ``ci_low``, ``ci_high`` (95 %), ``relative_se``, ``identifiable``, ``status``
+        ``se_data`` (the data's part of ``se``), ``ci_low``, ``ci_high`` (95 %),
+        ``relative_se``, ``input_<source>`` (the change per 1 SD of each input source,
+        NaN where not given), ``identifiable``, ``status``
         ("identified", "not identifiable", "at bound", "held", "held at zero (fit)",
         "singular information": the free parameters cannot be told apart, none has an
         estimate; "fit failed"), ``converged``, ``at_bound``, ``log_likelihood``,
         ``held_at_zero``, ``error``, and ``normalised_estimate``, ``normalised_se``,
         ``normalised_ci_low``, ``normalised_ci_high`` (over m g h; NaN for quantities
-        not in :data:`NORMALISED`) with ``normalised_unit``.
+        not in :data:`NORMALISED`; their SE with m g h's own error) with
+        ``normalised_unit`` and ``normalised_input_<source>``.
 
     Raises
     ------
@@ -379,6 +310,12 @@ def fit_hbedb_ml(
         for k, v in {**DEFAULT_STARTS, **(starts or {})}.items()
     }
     seed = integer("seed", seed, minimum=0)
+    if input_sd is not None and not isinstance(input_sd, Mapping):
+        raise TypeError(f"input_sd must be a mapping of input to SD or None; got {input_sd!r}")
+    input_sd = {str(k): real(f"input_sd['{k}']", v, minimum=0) for k, v in (input_sd or {}).items()}
+    if set(input_sd) - set(SOURCES):
+        raise ValueError(f"input_sd has unknown key(s) {sorted(set(input_sd) - set(SOURCES))}; "
+                         f"expected some of {list(SOURCES)}")  # fmt: skip
     subjects = hbedb_subjects(db.trials, db.folder / "BDSinfo.txt").set_index("id")
     rows: list[dict] = []
     for unit in units.itertuples(index=False):
@@ -408,6 +345,10 @@ def fit_hbedb_ml(
         for signal in signals:
             for reading in readings:
                 fixed = dict(held) if reading == "population" else {}
+                given = {k: v for k, v in input_sd.items()
+                         if v > 0 and (k not in held or k in fixed)}  # fmt: skip
+                widening = dict(fs=fs, body=bdict, inputs_sd=given, signal=signal,
+                                com_estimator=com_estimator, common=common)  # fmt: skip
                 base = {
                     "subject": str(unit.subject),
                     "group": unit.group,
@@ -423,7 +364,8 @@ def fit_hbedb_ml(
                 )
                 zero = [n for n in fx if n not in fixed]
                 durations = sorted({len(x) / fs for x in data[signal]})
-                rows += _rows(
+                wide, err = _widened(fit, data[signal], err, widening)
+                rows += fit_rows(
                     fit,
                     fx,
                     zero,
@@ -437,6 +379,7 @@ def fit_hbedb_ml(
                         "n_trials": len(unit.paths),
                         "duration_s": durations[0],
                     },
+                    wide,
                 )
                 log.info(
                     "%s %s %s pooled: %s",
@@ -462,7 +405,8 @@ def fit_hbedb_ml(
                         s,
                     )
                     tzero = [n for n in tfx if n not in fixed]
-                    rows += _rows(
+                    twide, terr = _widened(tf, [x], terr, widening)
+                    rows += fit_rows(
                         tf,
                         tfx,
                         tzero,
@@ -476,8 +420,19 @@ def fit_hbedb_ml(
                             "n_trials": 1,
                             "duration_s": len(x) / fs,
                         },
+                        twide,
                     )
     return pd.DataFrame(rows)
+
+
+def _widened(fit, trials, error: str, widening: Mapping[str, Any]):
+    """Return the fit's intervals widened by its inputs (None: none given), and the error."""
+    if fit is None or not widening["inputs_sd"]:
+        return None, error
+    try:
+        return widen(fit, [len(x) / widening["fs"] for x in trials], **widening), error
+    except SingularInformationError as exc:  # the fit's own SEs stand; the row says so
+        return None, f"{error}; inputs: {exc}".lstrip("; ")
 
 
 def _seed(root: int, *parts: str) -> int:

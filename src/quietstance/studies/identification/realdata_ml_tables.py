@@ -29,6 +29,7 @@ from statsmodels.stats.multitest import multipletests
 from ..._checks import frame, names, real
 from ...stats_icc import icc
 from .realdata_ml import NORMALISED, READINGS, SIGNALS
+from .realdata_ml_rows import SOURCES
 
 __all__ = [
     "identifiability_note",
@@ -187,7 +188,9 @@ def vision_differences(table: pd.DataFrame) -> pd.DataFrame:
     DataFrame
         One row per (signal, reading, quantity, surface, subject) whose quantity is
         identified with eyes open and closed: ``value`` ("normalised" or "estimate"),
-        ``open``, ``closed``, ``difference`` (closed - open), ``se``, ``z``, ``p``
+        ``open``, ``closed``, ``difference`` (closed - open), ``se`` (the two fits'
+        data SEs and, where the fits carry their inputs' effects, the difference of
+        those: a person's inputs err alike in both conditions), ``z``, ``p``
         (two-sided) and ``p_holm`` (Holm over the z-tests of one signal and reading).
 
     Raises
@@ -208,23 +211,32 @@ def vision_differences(table: pd.DataFrame) -> pd.DataFrame:
     table = frame("table", table, _FITS)
     pooled = table[(table["fit"] == "pooled") & (table["status"] == "identified")]
     norm = pooled["quantity"].isin(list(NORMALISED))
-    pooled = pooled.assign(
-        value=_value(pooled), value_se=pooled["normalised_se"].where(norm, pooled["se"])
-    )
+    # the inputs' effects (fits given uncertain inputs): one person's inputs err alike
+    # with eyes open and closed, so their part of the difference's SE is the effects'
+    # difference; without them each SE is taken whole
+    shared = {"se_data", "mgh", *(f"input_{s}" for s in SOURCES)} <= set(pooled)
+    if shared:
+        data_se = pooled["se_data"].where(~norm, pooled["se_data"] / pooled["mgh"])
+        effects = {
+            f"e_{s}": pooled[f"normalised_input_{s}"].where(norm, pooled[f"input_{s}"]).fillna(0.0)
+            for s in SOURCES
+        }
+        pooled = pooled.assign(value=_value(pooled), value_se=data_se, **effects)
+    else:
+        se = pooled["normalised_se"].where(norm, pooled["se"])
+        pooled = pooled.assign(value=_value(pooled), value_se=se)
+    parts = ["value", "value_se", *(f"e_{s}" for s in SOURCES if shared)]
     keys = [*_KEYS, "surface", "subject"]
-    wide = pooled.pivot_table(
-        index=keys, columns="vision", values=["value", "value_se"], aggfunc="first"
-    )
+    wide = pooled.pivot_table(index=keys, columns="vision", values=parts, aggfunc="first")
     if wide.empty or "Open" not in wide["value"] or "Closed" not in wide["value"]:
         return pd.DataFrame(
             columns=[*keys, "value", "open", "closed", "difference", "se", "z", "p", "p_holm"]
         )
+    var = wide["value_se"]["Open"] ** 2 + wide["value_se"]["Closed"] ** 2
+    for part in parts[2:]:
+        var = var + (wide[part]["Closed"] - wide[part]["Open"]) ** 2
     out = pd.DataFrame(
-        {
-            "open": wide["value"]["Open"],
-            "closed": wide["value"]["Closed"],
-            "se": np.hypot(wide["value_se"]["Open"], wide["value_se"]["Closed"]),
-        }
+        {"open": wide["value"]["Open"], "closed": wide["value"]["Closed"], "se": np.sqrt(var)}
     )
     out = out.dropna().reset_index()
     out["difference"] = out["closed"] - out["open"]

@@ -1,0 +1,290 @@
+"""One HBEDB Whittle fit's rows, its intervals widened by the inputs it was given.
+
+Studies layer: imports the tools (:mod:`quietstance.identification.whittle_inputs`);
+:mod:`.realdata_ml` fits, this module turns a fit into its tidy rows.
+
+A ``population`` fit holds 1/wn at the population's value, and every fit is given the
+body from the metadata's mass and height by anthropometric regression: neither is the
+person's own. Each fit's intervals are widened by their uncertainty (the plug-in of
+:func:`~quietstance.identification.whittle_inputs.input_uncertainty`), and each row
+keeps, per source of input error (``inv_omega_n``, ``m``, ``h``, ``shape``), the change of
+its estimate per one SD of that source: the difference of two fits of one person (eyes
+closed minus open) shares the person's inputs, so its SE uses the difference of these
+effects, not their sum. The lean from the plate's low-pass COM estimate is computed with
+the same body, so it moves with it (``lean_from_torque``); the integration estimate's
+lean moves by a constant scale only, which the noise SDs take.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ...identification.whittle import WhittleFit
+from ...identification.whittle_bound import COMBINATIONS, WhittleBound
+from ...identification.whittle_inputs import BODY_INPUTS, input_uncertainty
+from ...identification.whittle_search import Z95
+from ...identification.whittle_spectrum import LOG_PARAMETERS, PARAMETERS
+from ...models.body import STANDARD_GRAVITY
+
+__all__ = ["NORMALISED", "SOURCES", "UNITS", "Widened", "fit_rows", "widen"]
+
+NORMALISED = {"k": "1", "kp": "1", "k+kp": "1", "b": "s", "kd": "s", "b+kd": "s"}
+"""The quantities also given over m g h, and the unit that leaves (stiffness 1, damping s)."""
+
+UNITS = dict(
+    k="N m/rad",
+    b="N m s/rad",
+    kp="N m/rad",
+    ki="N m/(rad s)",
+    kd="N m s/rad",
+    tau="s",
+    inv_omega_n="s",
+    sd_n1="rad",
+    sd_n2="N m",
+    sd_n3="N m",
+    **{"k+kp": "N m/rad", "b+kd": "N m s/rad"},
+)
+"""Each quantity's unit (the sensor noise's is the signal's: rad or N m)."""
+
+SOURCES = ("inv_omega_n", *BODY_INPUTS)
+"""The inputs whose error the HBEDB fits carry: the population's 1/wn, the body's m, h, k."""
+
+# d(log m g h, log I) / d(source) of the body's independent relative errors
+_BODY_DIRECTIONS = {"m": (1.0, 1.0), "h": (1.0, 2.0), "shape": (0.0, 1.0)}
+
+
+@dataclass(frozen=True)
+class Widened:
+    """A fit's plug-in bound and each quantity's change per one SD of each input source.
+
+    Attributes
+    ----------
+    bound : WhittleBound
+        The fit's own covariance plus J Sigma J^T (the SEs and flags to report).
+    effects : dict of str to dict of str to float
+        Per quantity (free parameter or combination), per source of :data:`SOURCES` the
+        fit was given: the estimate's change (its units) per one SD of that source.
+    normalised_effects : dict of str to dict of str to float
+        The same for the estimate over m g h (the body's m and h move m g h too).
+    """
+
+    bound: WhittleBound
+    effects: dict[str, dict[str, float]]
+    normalised_effects: dict[str, dict[str, float]]
+
+
+def widen(
+    fit: WhittleFit,
+    durations: Sequence[float],
+    fs: float,
+    body: Mapping[str, float],
+    *,
+    inputs_sd: Mapping[str, float],
+    signal: str,
+    com_estimator: str,
+    common: Mapping[str, Any],
+) -> Widened:
+    """Return ``fit``'s intervals widened by its inputs' uncertainty, with the effects.
+
+    Parameters
+    ----------
+    fit : WhittleFit
+        The fit (:func:`~quietstance.identification.whittle.fit_whittle`).
+    durations : sequence of float
+        Each of its trials' length (s).
+    fs : float
+        Sampling rate (Hz).
+    body : mapping
+        m (kg), h (m), inertia (kg m^2): the body given to the fit.
+    inputs_sd : mapping of str to float
+        SDs of the sources it was given (:data:`SOURCES`): 1/wn in s (only where the fit
+        held it), the body's m, h and shape as relative SDs.
+    signal : {"torque", "lean"}
+        The plate's reading fitted.
+    com_estimator : {"lowpass", "integration"}
+        How a lean was computed from the plate (the low-pass estimate moves with the
+        body).
+    common : mapping
+        The fit's spectrum options (``noise_taus``, ``lowpass``, ``filter_rate``,
+        ``max_relative_se``).
+
+    Returns
+    -------
+    Widened
+
+    Examples
+    --------
+    >>> import quietstance, pathlib
+    >>> from quietstance.recordings.hbedb import open_hbedb
+    >>> from quietstance.studies.identification.realdata_ml import hbedb_ml_units
+    >>> from quietstance.studies.identification.realdata_ml import fit_hbedb_ml
+    >>> db = open_hbedb(pathlib.Path(quietstance.__file__).parents[2] / "data/hbedb_sample")
+    >>> kw = dict(signals=["torque"], readings=["population"], trial_readings=[], tau=0.08,
+    ...           inv_omega_n=0.1, noise_taus=[100.0, 100.0, 0.25],
+    ...           lowpass={"cutoff_hz": 10.0}, com_estimator="lowpass", discard_s=0.5,
+    ...           min_duration=10.0, starts={"population": 1})
+    >>> unit = hbedb_ml_units(db).iloc[:1]
+    >>> t = fit_hbedb_ml(db, unit, input_sd={"inv_omega_n": 0.02, "m": 0.01, "h": 0.02,
+    ...                  "shape": 0.05}, **kw).set_index("quantity")
+    >>> bool(t.loc["k+kp", "se"] > t.loc["k+kp", "se_data"])
+    True
+    """
+    held = [k for k in inputs_sd if k not in BODY_INPUTS]
+    u = input_uncertainty(
+        fit.estimates,
+        fs,
+        dict(body),
+        list(durations),
+        free=fit.bound.free,
+        inputs_sd=dict(inputs_sd),
+        covariance=fit.bound.covariance,
+        at_bound=fit.at_bound,
+        channel="torque" if signal == "torque" else "lean",
+        lean_from_torque=signal == "lean" and com_estimator == "lowpass",
+        **common,
+    )
+    column = {name: i for i, name in enumerate(u.inputs)}
+    directions: dict[str, np.ndarray] = {}  # source -> its column of J, per 1 SD
+    for name in held:
+        directions[name] = u.sensitivity[:, column[name]] * float(inputs_sd[name])
+    if "log_mgh" in column:
+        j_mgh, j_i = u.sensitivity[:, column["log_mgh"]], u.sensitivity[:, column["log_inertia"]]
+        for src, (a, b) in _BODY_DIRECTIONS.items():
+            if float(inputs_sd.get(src, 0.0)) > 0:
+                directions[src] = (a * j_mgh + b * j_i) * float(inputs_sd[src])
+    values = u.plugin.values
+    mgh = float(body["m"]) * STANDARD_GRAVITY * float(body["h"])
+    effects, normalised = {}, {}
+    free = list(fit.bound.free)
+    for q in u.plugin.se:
+        parts = COMBINATIONS.get(q, (q,))
+        coef = np.array([1.0 if n in parts else 0.0 for n in free])
+        scale = values[q] if q in LOG_PARAMETERS else 1.0  # an SD's J is by its log
+        effects[q] = {src: float(scale * (coef @ d)) for src, d in directions.items()}
+        mgh_moves = {src: _BODY_DIRECTIONS[src][0] * float(inputs_sd[src])
+                     for src in directions if src in _BODY_DIRECTIONS}  # fmt: skip
+        normalised[q] = {
+            src: (e - values[q] * mgh_moves.get(src, 0.0)) / mgh for src, e in effects[q].items()
+        }
+    return Widened(u.plugin, effects, normalised)
+
+
+def fit_rows(
+    fit: WhittleFit | None,
+    fixed: Mapping[str, float],
+    held_zero: Sequence[str],
+    error: str,
+    mgh: float,
+    signal: str,
+    base: Mapping[str, Any],
+    widened: Widened | None = None,
+) -> list[dict[str, Any]]:
+    """Return the tidy rows of one fit: every parameter and combination.
+
+    Parameters
+    ----------
+    fit : WhittleFit or None
+        The fit, or None where it failed (``error`` says why).
+    fixed : mapping of str to float
+        The parameters it held, with their values.
+    held_zero : sequence of str
+        Those among them held at zero because the fit drove them there.
+    error : str
+        The failure's or the last refit's message ("" if none).
+    mgh : float
+        The body's m g h (N m/rad), the normalisation.
+    signal : {"torque", "lean"}
+        The plate's reading (the sensor noise's unit).
+    base : mapping
+        The columns every row carries (the unit, signal, reading, fit and trial).
+    widened : Widened, optional
+        The fit's intervals widened by its inputs (:func:`widen`); None: its own.
+
+    Returns
+    -------
+    list of dict
+        The rows of :func:`~.realdata_ml.fit_hbedb_ml`'s table.
+
+    Examples
+    --------
+    >>> rows = fit_rows(None, {"tau": 0.08}, [], "singular information", 500.0, "lean", {})
+    >>> [(r["quantity"], r["status"]) for r in rows][4:7]
+    [('kd', 'singular information'), ('tau', 'held'), ('inv_omega_n', 'singular information')]
+    """
+    rows = []
+    reading = widened.bound if widened is not None else (fit.bound if fit else None)
+    for q in [*PARAMETERS, "k+kp", "b+kd"]:
+        unit = UNITS.get(q, "N m" if signal == "torque" else "rad")
+        row = {
+            **base,
+            "quantity": q,
+            "unit": unit,
+            "estimate": np.nan,
+            "se": np.nan,
+            "se_data": np.nan,
+            "ci_low": np.nan,
+            "ci_high": np.nan,
+            "relative_se": np.nan,
+            "identifiable": False,
+            "converged": bool(fit.converged) if fit else False,
+            "at_bound": False,
+            "log_likelihood": fit.log_likelihood if fit else np.nan,
+            "held_at_zero": ";".join(held_zero),
+            "error": error,
+        }
+        if q in fixed:
+            row["status"] = "held at zero (fit)" if q in held_zero else "held"
+            row["estimate"] = float(fixed[q])
+        elif fit is None or reading is None:  # a singular information: no estimate
+            row["status"] = "singular information" if "singular" in error else "fit failed"
+        else:
+            if q not in reading.se:
+                continue  # a combination of held parameters only
+            ok = bool(reading.identifiable[q])
+            at_bound = q in fit.at_bound
+            se = reading.se[q]
+            row.update(se=se, se_data=fit.bound.se[q], relative_se=reading.relative_se[q],
+                       identifiable=ok, at_bound=at_bound)  # fmt: skip
+            if at_bound and ok:  # at a constraint: its SE is no interval
+                row.update(status="at bound", estimate=fit.estimates[q], se=np.nan)
+            elif ok:
+                low, high = _interval(q, fit.estimates[q], se, reading.relative_se[q])
+                if widened is None:
+                    low, high = fit.ci95[q]
+                row.update(status="identified", estimate=fit.estimates[q], ci_low=low, ci_high=high)
+            else:
+                row["status"] = "not identifiable"
+        for src in SOURCES:  # per 1 SD of each input source (NaN: not given, or no estimate)
+            got = widened.effects.get(q, {}) if widened is not None else {}
+            norm_got = widened.normalised_effects.get(q, {}) if widened is not None else {}
+            row[f"input_{src}"] = got.get(src, np.nan) if np.isfinite(row["se"]) else np.nan
+            norm_ok = q in NORMALISED and np.isfinite(row["se"])
+            row[f"normalised_input_{src}"] = norm_got.get(src, np.nan) if norm_ok else np.nan
+        rows.append(row)
+    for row in rows:
+        norm = NORMALISED.get(row["quantity"])
+        row["normalised_unit"] = norm or ""
+        for col in ("estimate", "se", "ci_low", "ci_high"):
+            row[f"normalised_{col}"] = row[col] / mgh if norm else np.nan
+        if norm and widened is not None and np.isfinite(row["se"]):  # m g h errs too
+            effects = [row[f"normalised_input_{src}"] for src in SOURCES]
+            var = (row["se_data"] / mgh) ** 2 + sum(e**2 for e in effects if np.isfinite(e))
+            n_se = float(np.sqrt(var))
+            row["normalised_se"] = n_se
+            if np.isfinite(row["ci_low"]):
+                est = row["normalised_estimate"]
+                row["normalised_ci_low"] = est - Z95 * n_se
+                row["normalised_ci_high"] = est + Z95 * n_se
+    return rows
+
+
+def _interval(q: str, value: float, se: float, relative_se: float) -> tuple[float, float]:
+    """Return the 95 % Wald interval of ``q``: an SD's from its logarithm's (positive)."""
+    if q in LOG_PARAMETERS:
+        with np.errstate(over="ignore"):  # an SD the data do not bound: (0, inf)
+            return value * np.exp(-Z95 * relative_se), value * np.exp(Z95 * relative_se)
+    return value - Z95 * se, value + Z95 * se
