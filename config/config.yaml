@@ -321,6 +321,7 @@ identification:
     # data (the spectrum's filter runs at the trials' rate)
     lowpass: {cutoff_hz: 10.0, order: 4, zero_phase: true}
     starts: {population: 4, free: 2, trial: 1}  # optimiser starts per fit (trial: from the pooled)
+    inputs: uncertain  # the population's 1/wn and the anthropometric body known to within their SDs, or exact
     max_relative_se: 0.3  # Cramer-Rao relative SE above which a quantity is not identifiable
     icc_kind: ICC(1,1)  # repeated trials of one person: one-way random, absolute agreement
     alpha: 0.05  # 1 - the intervals' level (ICC)

@@ -288,6 +288,7 @@ def test_inputs_known_only_so_well_widen_the_intervals_by_their_effects(
 @pytest.mark.bad_input(
     "library",
     "`fit_hbedb_ml`'s `input_sd` with an unknown key (tau), a negative SD, or not a mapping",
+    "ValueError or TypeError naming input_sd (or input_sd['h']) and the keys expected",
 )
 def test_input_sd_is_checked_naming_the_key(continuous_folder):
     db, _ = continuous_folder

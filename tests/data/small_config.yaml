@@ -272,6 +272,7 @@ identification:
     trial_readings: [population]
     lowpass: {cutoff_hz: 10.0, order: 4, zero_phase: true}
     starts: {population: 1, free: 1, trial: 1}
+    inputs: uncertain
     max_relative_se: 0.3
     icc_kind: ICC(1,1)
     alpha: 0.05

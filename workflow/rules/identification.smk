@@ -44,6 +44,16 @@ POPULATION_INV_OMEGA_N_SD = (
     / sum(float(g["n"]) for g in MASANI_EXP["groups"].values())
 ) ** 0.5
 
+# what a fit's held 1/wn and anthropometric body miss a person's by: the population's
+# spread of 1/wn and the synthetic cohort's body errors (ml.inputs, realdata_ml.inputs)
+INPUT_SD = {
+    "inv_omega_n": float(POPULATION_INV_OMEGA_N_SD),
+    **{
+        name: float(MASANI_EXP["body"]["deviation_sd"][key])
+        for name, key in (("m", "m"), ("h", "h"), ("shape", "k"))
+    },
+}
+
 
 scattergather:
     identification_subjects=int(IDENT["chunks"]),
@@ -132,13 +142,7 @@ rule identification_synthetic_identify:
         ml=plain({k: IDENT["ml"][k] for k in ML_FIT_KEYS}),
         population_inv_omega_n=float(POPULATION_INV_OMEGA_N),
         # what the population and anthropometric fits' inputs miss by (ml.inputs)
-        input_sd={
-            "inv_omega_n": float(POPULATION_INV_OMEGA_N_SD),
-            **{
-                name: float(MASANI_EXP["body"]["deviation_sd"][key])
-                for name, key in (("m", "m"), ("h", "h"), ("shape", "k"))
-            },
-        },
+        input_sd=INPUT_SD,
     script:
         "../scripts/identification_synthetic_identify.py"
 
@@ -514,6 +518,7 @@ rule identification_realdata_ml_fit:
                     "trial_readings",
                     "lowpass",
                     "starts",
+                    "inputs",
                     "max_relative_se",
                     "seed",
                 )
@@ -521,6 +526,7 @@ rule identification_realdata_ml_fit:
         ),
         tau=float(config["loop"]["tau"]),
         inv_omega_n=HBEDB_ML_INV_OMEGA_N,
+        input_sd=INPUT_SD,
         noise_taus=[float(t) for t in MASANI_EXP["noise_time_constants"]],
     script:
         "../scripts/identification_realdata_ml_fit.py"

@@ -1403,7 +1403,7 @@ properties:
           groups.*.gains.inv_omega_n, weighted by n) in the population reading.
         type: object
         additionalProperties: false
-        required: [vision, surface, subjects, signals, readings, trial_readings, lowpass, starts, max_relative_se, icc_kind, alpha, seed, chunks]
+        required: [vision, surface, subjects, signals, readings, trial_readings, lowpass, starts, inputs, max_relative_se, icc_kind, alpha, seed, chunks]
         properties:
           vision:
             description: "Vision conditions fitted, Open and/or Closed (the HBEDB's, Santos & Duarte 2016); not from the paper (Masani et al. recorded eyes open only)."
@@ -1496,6 +1496,27 @@ properties:
               free: {description: "Starts of a pooled free-reading fit (eleven parameters: the slowest); not from the paper.", type: integer, minimum: 1, maximum: 100, default: 2}
               trial: {description: "Starts of a trial's fit, the first its pooled estimate; not from the paper.", type: integer, minimum: 1, maximum: 100, default: 1}
             default: {population: 4, free: 2, trial: 1}
+          inputs:
+            description: >
+              How the fits read what they are given rather than estimate; not from the
+              paper. "uncertain" (default): the population reading's held 1/wn is the
+              population's, known to within the cohort groups' spread of 1/wn about
+              their pooled mean (masani2014.experiment.groups, as identification.ml's
+              population fits), and every fit's body, from the metadata's mass and
+              height by anthropometric regression, misses the person's by the synthetic
+              cohort's own errors (masani2014.experiment.body.deviation_sd: m, h and
+              the shape I / (m h^2)). The SEs and intervals include that uncertainty
+              (the plug-in covariance, identification.whittle_inputs.input_uncertainty;
+              the plate's low-pass lean is computed with the same body and moves with
+              it), the rows give each input's effect per SD, and an eyes closed - open
+              difference of one person takes their difference (a person's inputs err
+              alike in both conditions). tau stays exact: Masani et al.'s model, and
+              the synthetic cohort, give everyone one delay; a person's own delay
+              differs, which these intervals do not include (the free reading shows
+              that the plate cannot tell it). "exact": the inputs taken as known (the
+              earlier reading, for the record).
+            enum: [uncertain, exact]
+            default: uncertain
           max_relative_se:
             description: >
               Cramer-Rao relative SE (from the Whittle information at the estimate)

@@ -41,6 +41,7 @@ table = fit_hbedb_ml(
     max_relative_se=float(p.ml["max_relative_se"]),
     seed=int(p.ml["seed"]),
     plausibility=plausibility,
+    input_sd=dict(p.input_sd) if p.ml["inputs"] == "uncertain" else None,
 )
 write_table(table, snakemake.output.fits)
 log.info(

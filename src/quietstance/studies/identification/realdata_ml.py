@@ -23,6 +23,10 @@ coloured noises and the sensor noise free; ``free`` estimates everything, to sho
 the plate cannot tell. A noise the fit drives to zero makes the information singular
 (its derivative vanishes): it is held at zero and the fit rerun, and the rows say so.
 
+Given ``input_sd``, the population's 1/wn and the anthropometric body count as known
+only to within their SDs: each fit's SEs and intervals include their error, and its rows
+give each input's effect (:mod:`.realdata_ml_rows`); tau stays exact.
+
 Stiffnesses (K, Kp, K + Kp) and dampings (B, Kd, B + Kd) are also given over the body's
 m g h (dimensionless; seconds for a damping). A quantity whose Cramer-Rao relative SE
 exceeds the threshold is "not identifiable": its estimate and interval are left out.

@@ -402,8 +402,10 @@ def identifiability_note(
         "# What a force plate alone identifies (HBEDB, ML)",
         "",
         "Per subject and condition, the condition's trials pooled. A quantity is identified "
-        f"where its Cramer-Rao relative SE (the Whittle information at the estimate) is at "
-        f"most {max_relative_se:g}; elsewhere the tables give no estimate. Both readings come "
+        f"where its relative SE (the Whittle information at the estimate, widened by the "
+        f"uncertainty of the inputs the fit is given where identification.realdata_ml.inputs "
+        f"is uncertain: the population's 1/wn, the anthropometric body) is at most "
+        f"{max_relative_se:g}; elsewhere the tables give no estimate. Both readings come "
         "from one plate: the torque is m g COP, and the lean is the force-plate COM estimate "
         "over h, the COP filtered through the body's own model (for the low-pass estimate, "
         "T / (m g h + I w^2)), so they carry one spectrum and differ only in where the "
