@@ -397,9 +397,6 @@ Identification from sway (:mod:`quietstance.studies.identification`)
    studies.identification.plots.plot_realdata             -- the HBEDB figure
    studies.identification.realdata_ml.hbedb_ml_units                -- HBEDB subject x condition
    studies.identification.realdata_ml.fit_hbedb_ml                  -- Whittle ML, pooled, per trial
-   studies.identification.realdata_ml_rows.widen                    -- a fit's inputs' uncertainty
-   studies.identification.realdata_ml_rows.fit_rows                 -- one fit's tidy rows
-   studies.identification.realdata_ml_rows.Widened                  -- plug-in bound, input effects
    studies.identification.realdata_ml_rows.SOURCES                  -- the inputs: 1/wn, m, h, shape
    studies.identification.realdata_ml_tables.retest_agreement       -- test-retest ICC
    studies.identification.realdata_ml_tables.vision_differences     -- eyes closed - open, z

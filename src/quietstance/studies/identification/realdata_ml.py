@@ -50,7 +50,7 @@ from ...models.body import STANDARD_GRAVITY, Anthropometry, anthropometry
 from ...recordings.checks import Plausibility
 from ...recordings.hbedb import HBEDBFolder, hbedb_subjects, read_hbedb_trial
 from ..masani2014.experiment.analysis import estimate_com
-from .realdata_ml_rows import NORMALISED, SOURCES, UNITS, fit_rows, widen
+from .realdata_ml_rows import NORMALISED, SOURCES, UNITS, _fit_rows, _widen
 
 __all__ = ["DEFAULT_STARTS", "NORMALISED", "READINGS", "SIGNALS", "UNITS", "fit_hbedb_ml",
            "hbedb_ml_units"]  # fmt: skip
@@ -369,7 +369,7 @@ def fit_hbedb_ml(
                 zero = [n for n in fx if n not in fixed]
                 durations = sorted({len(x) / fs for x in data[signal]})
                 wide, err = _widened(fit, data[signal], err, widening)
-                rows += fit_rows(
+                rows += _fit_rows(
                     fit,
                     fx,
                     zero,
@@ -410,7 +410,7 @@ def fit_hbedb_ml(
                     )
                     tzero = [n for n in tfx if n not in fixed]
                     twide, terr = _widened(tf, [x], terr, widening)
-                    rows += fit_rows(
+                    rows += _fit_rows(
                         tf,
                         tfx,
                         tzero,
@@ -434,7 +434,7 @@ def _widened(fit, trials, error: str, widening: Mapping[str, Any]):
     if fit is None or not widening["inputs_sd"]:
         return None, error
     try:
-        return widen(fit, [len(x) / widening["fs"] for x in trials], **widening), error
+        return _widen(fit, [len(x) / widening["fs"] for x in trials], **widening), error
     except SingularInformationError as exc:  # the fit's own SEs stand; the row says so
         return None, f"{error}; inputs: {exc}".lstrip("; ")
 

@@ -12,7 +12,9 @@ its estimate per one SD of that source: the difference of two fits of one person
 closed minus open) shares the person's inputs, so its SE uses the difference of these
 effects, not their sum. The lean from the plate's low-pass COM estimate is computed with
 the same body, so it moves with it (``lean_from_torque``); the integration estimate's
-lean moves by a constant scale only, which the noise SDs take.
+lean moves by a constant scale only. A constant scale of the lean (also the low-pass
+lean's m / M, the fit's mass over the plate's) moves the noise SDs and no gain: the
+effects leave it out, so the lean's SDs' effects miss m's 1 % in log, the gains' none.
 """
 
 from __future__ import annotations
@@ -30,7 +32,7 @@ from ...identification.whittle_search import Z95
 from ...identification.whittle_spectrum import LOG_PARAMETERS, PARAMETERS
 from ...models.body import STANDARD_GRAVITY
 
-__all__ = ["NORMALISED", "SOURCES", "UNITS", "Widened", "fit_rows", "widen"]
+__all__ = ["NORMALISED", "SOURCES", "UNITS"]
 
 NORMALISED = {"k": "1", "kp": "1", "k+kp": "1", "b": "s", "kd": "s", "b+kd": "s"}
 """The quantities also given over m g h, and the unit that leaves (stiffness 1, damping s)."""
@@ -58,7 +60,7 @@ _BODY_DIRECTIONS = {"m": (1.0, 1.0), "h": (1.0, 2.0), "shape": (0.0, 1.0)}
 
 
 @dataclass(frozen=True)
-class Widened:
+class _Widened:
     """A fit's plug-in bound and each quantity's change per one SD of each input source.
 
     Attributes
@@ -77,7 +79,7 @@ class Widened:
     normalised_effects: dict[str, dict[str, float]]
 
 
-def widen(
+def _widen(
     fit: WhittleFit,
     durations: Sequence[float],
     fs: float,
@@ -87,7 +89,7 @@ def widen(
     signal: str,
     com_estimator: str,
     common: Mapping[str, Any],
-) -> Widened:
+) -> _Widened:
     """Return ``fit``'s intervals widened by its inputs' uncertainty, with the effects.
 
     Parameters
@@ -114,7 +116,7 @@ def widen(
 
     Returns
     -------
-    Widened
+    _Widened
 
     Examples
     --------
@@ -170,10 +172,10 @@ def widen(
         normalised[q] = {
             src: (e - values[q] * mgh_moves.get(src, 0.0)) / mgh for src, e in effects[q].items()
         }
-    return Widened(u.plugin, effects, normalised)
+    return _Widened(u.plugin, effects, normalised)
 
 
-def fit_rows(
+def _fit_rows(
     fit: WhittleFit | None,
     fixed: Mapping[str, float],
     held_zero: Sequence[str],
@@ -181,7 +183,7 @@ def fit_rows(
     mgh: float,
     signal: str,
     base: Mapping[str, Any],
-    widened: Widened | None = None,
+    widened: _Widened | None = None,
 ) -> list[dict[str, Any]]:
     """Return the tidy rows of one fit: every parameter and combination.
 
@@ -201,8 +203,8 @@ def fit_rows(
         The plate's reading (the sensor noise's unit).
     base : mapping
         The columns every row carries (the unit, signal, reading, fit and trial).
-    widened : Widened, optional
-        The fit's intervals widened by its inputs (:func:`widen`); None: its own.
+    widened : _Widened, optional
+        The fit's intervals widened by its inputs (:func:`_widen`); None: its own.
 
     Returns
     -------
@@ -211,7 +213,7 @@ def fit_rows(
 
     Examples
     --------
-    >>> rows = fit_rows(None, {"tau": 0.08}, [], "singular information", 500.0, "lean", {})
+    >>> rows = _fit_rows(None, {"tau": 0.08}, [], "singular information", 500.0, "lean", {})
     >>> [(r["quantity"], r["status"]) for r in rows][4:7]
     [('kd', 'singular information'), ('tau', 'held'), ('inv_omega_n', 'singular information')]
     """
