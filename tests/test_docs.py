@@ -123,6 +123,21 @@ def test_without_results_each_figure_says_it_is_not_built(built_site):
     assert "<img" not in figures
 
 
+def test_stubs_of_names_the_catalogue_no_longer_lists_are_dropped(tmp_path):
+    # an earlier build's stub of a renamed or now private name would fail the -W build
+    sys.path.insert(0, str(DOCS / "_ext"))
+    import qs_docs
+
+    kept = tmp_path / "quietstance.identification.whittle.fit_whittle.rst"
+    gone = tmp_path / "quietstance.studies.identification.realdata_ml_rows.widen.rst"
+    other = tmp_path / "notes.txt"
+    for path in (kept, gone, other):
+        path.write_text("stub")
+    qs_docs._drop_stale_stubs(tmp_path)
+    assert kept.exists() and other.exists() and not gone.exists()
+    qs_docs._drop_stale_stubs(tmp_path / "missing")  # no folder yet: nothing to do
+
+
 def test_the_configuration_page_lists_every_schema_key(built_site):
     sys.path.insert(0, str(DOCS / "_ext"))
     import qs_docs

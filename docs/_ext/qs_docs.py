@@ -354,8 +354,27 @@ def generate(app: Sphinx, config: Any) -> None:
         shutil.rmtree(GENERATED / "figures")  # only what this build's results hold
     (DOCS / "api").mkdir(exist_ok=True)
     _write(DOCS / "api" / "index.rst", api_page())
+    _drop_stale_stubs(DOCS / "api" / "generated")
     _write(GENERATED / "config_keys.md", config_table())
     _write(GENERATED / "rule_resources.md", performance_table())
+
+
+def _drop_stale_stubs(folder: Path) -> None:
+    """Delete autosummary stubs of names the catalogue no longer lists (renamed, private).
+
+    Sphinx keeps an earlier build's stubs, and a stub whose name is gone fails the ``-W``
+    build on the machine that built it (a fresh clone has none).
+    """
+    import quietstance
+
+    listed = {f"quietstance.{name}.rst" for name in CATALOGUE_ENTRY.findall(quietstance.__doc__)}
+    for stub in folder.glob("quietstance.*.rst") if folder.is_dir() else ():
+        if stub.name not in listed:
+            stub.unlink()
+
+
+CATALOGUE_ENTRY = re.compile(r"^   ([A-Za-z_][\w.]*)\s", flags=re.MULTILINE)
+"""A catalogue line's name (``   identification.whittle.fit_whittle  -- ...``)."""
 
 
 def _write(path: Path, text: str) -> None:
