@@ -287,7 +287,8 @@ def test_inputs_known_only_so_well_widen_the_intervals_by_their_effects(
 
 @pytest.mark.bad_input(
     "library",
-    "`fit_hbedb_ml`'s `input_sd` with an unknown key (tau), a negative SD, or not a mapping",
+    "`fit_hbedb_ml`'s `input_sd` with an unknown key (tau), a negative SD, a percentage for a "
+    "fraction, 1/wn's SD in ms, or not a mapping",
     "ValueError or TypeError naming input_sd (or input_sd['h']) and the keys expected",
 )
 def test_input_sd_is_checked_naming_the_key(continuous_folder):
@@ -299,6 +300,10 @@ def test_input_sd_is_checked_naming_the_key(continuous_folder):
         fit_hbedb_ml(db, units, input_sd={"h": -0.02}, **FIT)
     with pytest.raises(TypeError, match="input_sd must be a mapping"):
         fit_hbedb_ml(db, units, input_sd=0.02, **FIT)
+    with pytest.raises(ValueError, match=r"input_sd\['h'\] is a relative SD \(0.02 for 2 %\)"):
+        fit_hbedb_ml(db, units, input_sd={"h": 2.0}, **FIT)
+    with pytest.raises(ValueError, match=r"input_sd\['inv_omega_n'\] must be below inv_omega_n"):
+        fit_hbedb_ml(db, units, input_sd={"inv_omega_n": 14.0}, **FIT)  # ms for s
 
 
 # ------------------------------------------- the summaries, on tables made by hand

@@ -320,6 +320,12 @@ def fit_hbedb_ml(
     if set(input_sd) - set(SOURCES):
         raise ValueError(f"input_sd has unknown key(s) {sorted(set(input_sd) - set(SOURCES))}; "
                          f"expected some of {list(SOURCES)}")  # fmt: skip
+    for k, v in input_sd.items():  # unit slips: a percentage, milliseconds
+        if k != "inv_omega_n" and v >= 0.5:
+            raise ValueError(f"input_sd['{k}'] is a relative SD (0.02 for 2 %); got {v}")
+        if k == "inv_omega_n" and v >= held["inv_omega_n"]:
+            raise ValueError(f"input_sd['inv_omega_n'] must be below inv_omega_n "
+                             f"({held['inv_omega_n']} s), an SD in s; got {v}")  # fmt: skip
     subjects = hbedb_subjects(db.trials, db.folder / "BDSinfo.txt").set_index("id")
     rows: list[dict] = []
     for unit in units.itertuples(index=False):
