@@ -277,6 +277,13 @@ def test_inputs_known_only_so_well_widen_the_intervals_by_their_effects(
     n_eff = norm[[f"normalised_input_{s}" for s in SOURCES]].to_numpy()
     n_var = (norm["se_data"] / mgh) ** 2 + (n_eff**2).sum(axis=1)
     np.testing.assert_allclose(norm["normalised_se"] ** 2, n_var, rtol=1e-6)
+    # a quantity not identified shows no estimate, but its SEs keep every input's part
+    hidden = wide[(wide["status"] == "not identifiable") & wide["quantity"].isin(list(NORMALISED))]
+    assert len(hidden) > 0 and hidden["estimate"].isna().all()
+    assert hidden[[f"normalised_input_{s}" for s in SOURCES]].notna().all().all()
+    h_eff = hidden[[f"normalised_input_{s}" for s in SOURCES]].to_numpy()
+    h_var = (hidden["se_data"] / hidden["mgh"]) ** 2 + (h_eff**2).sum(axis=1)
+    np.testing.assert_allclose(hidden["normalised_se"] ** 2, h_var, rtol=1e-6)
     # eyes "closed" = the same fit: the shared inputs cancel, the data SEs do not
     pair = wide.assign(vision="Closed")
     d = vision_differences(pd.concat([wide, pair], ignore_index=True))

@@ -62,6 +62,12 @@ def test_the_sensitivity_to_a_held_input_is_the_refits():
                           inputs_sd={"inv_omega_n": 0.01, **BODY_SD},
                           covariance=base.bound.covariance, **REC)  # fmt: skip
     assert base.bound.free == FREE and u.inputs == ("inv_omega_n", "log_mgh", "log_inertia")
+    # the independent sources' effects add up to the inputs' covariance, and m's moves
+    # log m g h and log I alike (m g h and I are both proportional to m)
+    assert u.sources == ("inv_omega_n", "m", "h", "shape")
+    e, j = u.source_effects, u.sensitivity
+    np.testing.assert_allclose(e @ e.T, j @ u.input_covariance @ j.T, rtol=1e-10, atol=1e-12)
+    np.testing.assert_allclose(e[:, 1], (j[:, 1] + j[:, 2]) * 0.01, rtol=1e-12)
     step = 5e-4  # 1/wn moved by 0.5 ms, a twentieth of the population's SD
     moved = _fit(HELD | {"inv_omega_n": 0.1 + step}, AVERAGE)
     heavier = _fit(HELD, AVERAGE | {"m": AVERAGE["m"] * np.exp(0.01)})  # m g h +1 %, I kept

@@ -152,6 +152,26 @@ def _information(model: SpectrumModel, problem: _Problem, x: FloatArray, counts:
     return (g * counts) @ g.T
 
 
+Z95 = 1.959963984540054  # the normal's 97.5 % quantile
+
+
+def _wald95(bound: WhittleBound, log_names=LOG_PARAMETERS) -> dict[str, tuple[float, float]]:
+    """Return 95 % Wald intervals of a bound's quantities at its values.
+
+    An SD's (``log_names``) from its logarithm's, so positive; the others value +- 1.96 SE.
+    """
+    ci = {}
+    for q, se in bound.se.items():
+        value = bound.values[q]
+        if q in log_names:
+            r = bound.relative_se[q]
+            with np.errstate(over="ignore"):  # an SD the data do not bound: (0, inf)
+                ci[q] = (value * np.exp(-Z95 * r), value * np.exp(Z95 * r))
+        else:
+            ci[q] = (value - Z95 * se, value + Z95 * se)
+    return ci
+
+
 def _bound(values, free, covariance, max_relative_se, n_ordinates,
            log_names=LOG_PARAMETERS) -> WhittleBound:  # fmt: skip
     """Turn a covariance in fitted coordinates into SEs, relative SEs and flags."""

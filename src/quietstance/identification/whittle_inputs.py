@@ -61,6 +61,9 @@ FloatArray = NDArray[np.float64]
 BODY_INPUTS = ("m", "h", "shape")
 """The body's inputs: relative SDs of m, h and the shape k = I / (m h^2)."""
 
+BODY_DIRECTIONS = {"m": (1.0, 1.0), "h": (1.0, 2.0), "shape": (0.0, 1.0)}
+"""d(log m g h, log I) / d(each body input's relative error): m g h = m g h, I = k m h^2."""
+
 _STEP = 1e-4  # the central difference's step in log(m g h) and log I
 
 
@@ -79,6 +82,12 @@ class InputUncertainty:
         J = d theta_hat / d u (fitted coordinates: an SD by its logarithm).
     input_covariance : ndarray, shape (len(inputs), len(inputs))
         Sigma_u.
+    sources : tuple of str
+        The independent sources of input error with an SD > 0: the held parameters,
+        then those of :data:`BODY_INPUTS` given.
+    source_effects : ndarray, shape (len(free), len(sources))
+        The estimate's change (fitted coordinates) per one SD of each source: the
+        columns of J L, Sigma_u = L L^T, so that J Sigma_u J^T is their outer sum.
     plugin : WhittleBound
         SEs, relative SEs and flags of the plug-in estimate: covariance C_data + J Sigma_u
         J^T.
@@ -93,14 +102,16 @@ class InputUncertainty:
     ...                       [300.0] * 5, free=["k", "kp", "ki", "kd", "sd_n3", "sd_sensor"],
     ...                       inputs_sd={"inv_omega_n": 0.01, "m": 0.01, "h": 0.02},
     ...                       noise_taus=[0.0, 0.0, 0.0], lowpass={"cutoff_hz": 10.0})
-    >>> u.inputs, u.sensitivity.shape
-    (('inv_omega_n', 'log_mgh', 'log_inertia'), (6, 3))
+    >>> u.inputs, u.sensitivity.shape, u.sources
+    (('inv_omega_n', 'log_mgh', 'log_inertia'), (6, 3), ('inv_omega_n', 'm', 'h'))
     """
 
     free: tuple[str, ...]
     inputs: tuple[str, ...]
     sensitivity: FloatArray
     input_covariance: FloatArray
+    sources: tuple[str, ...]
+    source_effects: FloatArray
     plugin: WhittleBound
     prior: WhittleBound
 
@@ -268,10 +279,16 @@ def input_uncertainty(
     rows = [ds / s]
     inputs = list(held)
     sigma = np.diag([held[n] ** 2 for n in held]) if held else np.zeros((0, 0))
-    if any(v > 0 for v in body_sd.values()):
-        sm, sh, sk = (body_sd.get(k, 0.0) for k in BODY_INPUTS)
-        block = np.array([[sm**2 + sh**2, sm**2 + 2 * sh**2],
-                          [sm**2 + 2 * sh**2, sm**2 + 4 * sh**2 + sk**2]])  # fmt: skip
+    body_sources = [k for k in BODY_INPUTS if body_sd.get(k, 0.0) > 0]
+    # Sigma_u = L L^T: a held parameter's SD on its own input, a body input's along its
+    # direction in (log m g h, log I)
+    root = [np.eye(len(held))[:, i] * held[n] for i, n in enumerate(held)]
+    if body_sources:
+        block = sum(np.outer(BODY_DIRECTIONS[k], BODY_DIRECTIONS[k]) * body_sd[k] ** 2
+                    for k in body_sources)  # fmt: skip
+        root = [np.concatenate([r, [0.0, 0.0]]) for r in root]
+        root += [np.concatenate([np.zeros(len(held)), np.array(BODY_DIRECTIONS[k]) * body_sd[k]])
+                 for k in body_sources]  # fmt: skip
         derivs = []
         for key in ("mgh", "inertia"):
             logs = []
@@ -309,6 +326,7 @@ def input_uncertainty(
     if inputs and move.any():
         jac[move] = -np.linalg.solve(f_tt[np.ix_(move, move)], f_tu[move])
     plugin = data + jac @ sigma @ jac.T
+    effects = jac @ np.array(root).T if root else np.zeros((p, 0))
     if inputs:
         keep = np.diag(sigma) > 0
         aug = info.copy()
@@ -324,6 +342,8 @@ def input_uncertainty(
         inputs=tuple(inputs),
         sensitivity=jac,
         input_covariance=sigma,
+        sources=(*held, *body_sources),
+        source_effects=effects,
         plugin=_bound(values, free, plugin, max_rel, n_ord),
         prior=_bound(values, free, prior, max_rel, n_ord),
     )

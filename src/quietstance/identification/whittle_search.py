@@ -17,7 +17,7 @@ from numpy.typing import NDArray
 from scipy.optimize import OptimizeResult, minimize
 
 from .._checks import integer, real
-from .whittle_bound import _bound, _inverse, _Problem
+from .whittle_bound import _bound, _inverse, _Problem, _wald95
 
 __all__: list[str] = []
 
@@ -39,7 +39,6 @@ POLISH_TOL = 1e-6
 POLISH_STALL = 1e-4
 """The Fisher scoring also stops after a damped step that gained less than this in -l."""
 
-Z95 = 1.959963984540054  # the normal's 97.5 % quantile
 
 Scored = Callable[..., tuple[float, FloatArray, FloatArray]]
 
@@ -204,14 +203,7 @@ def result(
     best, _ = min(runs, key=lambda r: r[0].fun)
     values = problem.full(best.x)
     bnd = _bound(values, free, _inverse(information(best.x), free), max_rel, total, log_names)
-    ci = {}
-    for q, s in bnd.se.items():
-        if q in log_names:
-            r = bnd.relative_se[q]
-            with np.errstate(over="ignore"):  # an SD the data do not bound: (0, inf)
-                ci[q] = (bnd.values[q] * np.exp(-Z95 * r), bnd.values[q] * np.exp(Z95 * r))
-        else:
-            ci[q] = (bnd.values[q] - Z95 * s, bnd.values[q] + Z95 * s)
+    ci = _wald95(bnd, log_names)
     edge = np.isclose(best.x, zlo, rtol=0, atol=1e-6 * (zhi - zlo)) | np.isclose(
         best.x, zhi, rtol=0, atol=1e-6 * (zhi - zlo))  # fmt: skip
     starts = tuple(

@@ -45,10 +45,14 @@ import pandas as pd
 
 from ..._checks import array, integer, real, trials
 from ...identification.whittle import fit_whittle
-from ...identification.whittle_bound import COMBINATIONS, SingularInformationError, whittle_crlb
+from ...identification.whittle_bound import (
+    COMBINATIONS,
+    SingularInformationError,
+    _wald95,
+    whittle_crlb,
+)
 from ...identification.whittle_inputs import BODY_INPUTS, input_uncertainty
-from ...identification.whittle_search import Z95
-from ...identification.whittle_spectrum import LOG_PARAMETERS, PARAMETERS
+from ...identification.whittle_spectrum import PARAMETERS
 from ...models.body import anthropometry
 from ...rng import make_rng
 from .ml_tables import FIT_KEYS
@@ -398,11 +402,12 @@ def fit_ml(
             except SingularInformationError as err:
                 note = f"{note}; inputs: {err}".lstrip("; ")
         best = int(np.argmax([s["log_likelihood"] for s in fit.starts]))
+        intervals = _wald95(reading)
         for q, se_data in fit.bound.se.items():
             name = STUDY_NAMES.get(q, q)
             parts = COMBINATIONS.get(q, (q,))
             true, estimate = truth[name], fit.estimates[q]
-            low, high = _interval(q, estimate, reading.se[q], reading.relative_se[q])
+            low, high = intervals[q]
             rows.append(
                 label
                 | {
@@ -425,14 +430,6 @@ def fit_ml(
                 }
             )
     return pd.DataFrame(rows, columns=ML_COLUMNS)
-
-
-def _interval(q: str, value: float, se: float, relative_se: float) -> tuple[float, float]:
-    """Return the 95 % Wald interval of ``q``: an SD's from its logarithm's (positive)."""
-    if q in LOG_PARAMETERS:
-        with np.errstate(over="ignore"):  # an SD the data do not bound: (0, inf)
-            return value * np.exp(-Z95 * relative_se), value * np.exp(Z95 * relative_se)
-    return value - Z95 * se, value + Z95 * se
 
 
 def _failed(

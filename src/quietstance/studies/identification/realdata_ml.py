@@ -374,7 +374,7 @@ def fit_hbedb_ml(
                 )
                 zero = [n for n in fx if n not in fixed]
                 durations = sorted({len(x) / fs for x in data[signal]})
-                wide, err = _widened(fit, data[signal], err, widening)
+                wide, err = _widen(fit, data[signal], err, **widening)
                 rows += _fit_rows(
                     fit,
                     fx,
@@ -415,7 +415,7 @@ def fit_hbedb_ml(
                         s,
                     )
                     tzero = [n for n in tfx if n not in fixed]
-                    twide, terr = _widened(tf, [x], terr, widening)
+                    twide, terr = _widen(tf, [x], terr, **widening)
                     rows += _fit_rows(
                         tf,
                         tfx,
@@ -433,16 +433,6 @@ def fit_hbedb_ml(
                         twide,
                     )
     return pd.DataFrame(rows)
-
-
-def _widened(fit, trials, error: str, widening: Mapping[str, Any]):
-    """Return the fit's intervals widened by its inputs (None: none given), and the error."""
-    if fit is None or not widening["inputs_sd"]:
-        return None, error
-    try:
-        return _widen(fit, [len(x) / widening["fs"] for x in trials], **widening), error
-    except SingularInformationError as exc:  # the fit's own SEs stand; the row says so
-        return None, f"{error}; inputs: {exc}".lstrip("; ")
 
 
 def _seed(root: int, *parts: str) -> int:

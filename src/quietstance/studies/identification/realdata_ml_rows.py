@@ -26,11 +26,15 @@ from typing import Any
 import numpy as np
 
 from ...identification.whittle import WhittleFit
-from ...identification.whittle_bound import COMBINATIONS, WhittleBound
-from ...identification.whittle_inputs import BODY_INPUTS, input_uncertainty
-from ...identification.whittle_search import Z95
+from ...identification.whittle_bound import (
+    COMBINATIONS,
+    Z95,
+    SingularInformationError,
+    WhittleBound,
+    _wald95,
+)
+from ...identification.whittle_inputs import BODY_DIRECTIONS, BODY_INPUTS, input_uncertainty
 from ...identification.whittle_spectrum import LOG_PARAMETERS, PARAMETERS
-from ...models.body import STANDARD_GRAVITY
 
 __all__ = ["NORMALISED", "SOURCES", "UNITS"]
 
@@ -55,9 +59,6 @@ UNITS = dict(
 SOURCES = ("inv_omega_n", *BODY_INPUTS)
 """The inputs whose error the HBEDB fits carry: the population's 1/wn, the body's m, h, k."""
 
-# d(log m g h, log I) / d(source) of the body's independent relative errors
-_BODY_DIRECTIONS = {"m": (1.0, 1.0), "h": (1.0, 2.0), "shape": (0.0, 1.0)}
-
 
 @dataclass(frozen=True)
 class _Widened:
@@ -70,34 +71,39 @@ class _Widened:
     effects : dict of str to dict of str to float
         Per quantity (free parameter or combination), per source of :data:`SOURCES` the
         fit was given: the estimate's change (its units) per one SD of that source.
-    normalised_effects : dict of str to dict of str to float
-        The same for the estimate over m g h (the body's m and h move m g h too).
+    log_mgh : dict of str to float
+        log(m g h)'s change per one SD of each of the body's sources (m and h move it).
     """
 
     bound: WhittleBound
     effects: dict[str, dict[str, float]]
-    normalised_effects: dict[str, dict[str, float]]
+    log_mgh: dict[str, float]
 
 
 def _widen(
-    fit: WhittleFit,
-    durations: Sequence[float],
+    fit: WhittleFit | None,
+    trials: Sequence[Any],
+    error: str,
+    *,
     fs: float,
     body: Mapping[str, float],
-    *,
     inputs_sd: Mapping[str, float],
     signal: str,
     com_estimator: str,
     common: Mapping[str, Any],
-) -> _Widened:
-    """Return ``fit``'s intervals widened by its inputs' uncertainty, with the effects.
+) -> tuple[_Widened | None, str]:
+    """Return ``fit``'s intervals widened by its inputs' uncertainty, and the error.
 
     Parameters
     ----------
-    fit : WhittleFit
-        The fit (:func:`~quietstance.identification.whittle.fit_whittle`).
-    durations : sequence of float
-        Each of its trials' length (s).
+    fit : WhittleFit or None
+        The fit (:func:`~quietstance.identification.whittle.fit_whittle`); None (a
+        failed fit) or no ``inputs_sd`` gives None.
+    trials : sequence of ndarray
+        Its trials (their lengths make the design).
+    error : str
+        The fit's error message; an information singular with the inputs is added to it
+        (the fit's own SEs then stand).
     fs : float
         Sampling rate (Hz).
     body : mapping
@@ -116,7 +122,7 @@ def _widen(
 
     Returns
     -------
-    _Widened
+    tuple of (_Widened or None, str)
 
     Examples
     --------
@@ -135,44 +141,36 @@ def _widen(
     >>> bool(t.loc["k+kp", "se"] > t.loc["k+kp", "se_data"])
     True
     """
-    held = [k for k in inputs_sd if k not in BODY_INPUTS]
-    u = input_uncertainty(
-        fit.estimates,
-        fs,
-        dict(body),
-        list(durations),
-        free=fit.bound.free,
-        inputs_sd=dict(inputs_sd),
-        covariance=fit.bound.covariance,
-        at_bound=fit.at_bound,
-        channel="torque" if signal == "torque" else "lean",
-        lean_from_torque=signal == "lean" and com_estimator == "lowpass",
-        **common,
-    )
-    column = {name: i for i, name in enumerate(u.inputs)}
-    directions: dict[str, np.ndarray] = {}  # source -> its column of J, per 1 SD
-    for name in held:
-        directions[name] = u.sensitivity[:, column[name]] * float(inputs_sd[name])
-    if "log_mgh" in column:
-        j_mgh, j_i = u.sensitivity[:, column["log_mgh"]], u.sensitivity[:, column["log_inertia"]]
-        for src, (a, b) in _BODY_DIRECTIONS.items():
-            if float(inputs_sd.get(src, 0.0)) > 0:
-                directions[src] = (a * j_mgh + b * j_i) * float(inputs_sd[src])
-    values = u.plugin.values
-    mgh = float(body["m"]) * STANDARD_GRAVITY * float(body["h"])
-    effects, normalised = {}, {}
-    free = list(fit.bound.free)
-    for q in u.plugin.se:
+    if fit is None or not inputs_sd:
+        return None, error
+    try:
+        u = input_uncertainty(
+            fit.estimates,
+            fs,
+            dict(body),
+            [len(x) / fs for x in trials],
+            free=fit.bound.free,
+            inputs_sd=dict(inputs_sd),
+            covariance=fit.bound.covariance,
+            at_bound=fit.at_bound,
+            channel="torque" if signal == "torque" else "lean",
+            lean_from_torque=signal == "lean" and com_estimator == "lowpass",
+            **common,
+        )
+    except SingularInformationError as exc:  # the fit's own SEs stand; the row says so
+        return None, f"{error}; inputs: {exc}".lstrip("; ")
+    effects = {}
+    for q, value in u.plugin.values.items():
+        if q not in u.plugin.se:
+            continue
         parts = COMBINATIONS.get(q, (q,))
-        coef = np.array([1.0 if n in parts else 0.0 for n in free])
-        scale = values[q] if q in LOG_PARAMETERS else 1.0  # an SD's J is by its log
-        effects[q] = {src: float(scale * (coef @ d)) for src, d in directions.items()}
-        mgh_moves = {src: _BODY_DIRECTIONS[src][0] * float(inputs_sd[src])
-                     for src in directions if src in _BODY_DIRECTIONS}  # fmt: skip
-        normalised[q] = {
-            src: (e - values[q] * mgh_moves.get(src, 0.0)) / mgh for src, e in effects[q].items()
-        }
-    return _Widened(u.plugin, effects, normalised)
+        coef = np.array([1.0 if n in parts else 0.0 for n in u.free])
+        scale = value if q in LOG_PARAMETERS else 1.0  # an SD's J is by its log
+        per_source = scale * (coef @ u.source_effects)
+        effects[q] = dict(zip(u.sources, map(float, per_source), strict=True))
+    log_mgh = {k: BODY_DIRECTIONS[k][0] * float(inputs_sd[k]) for k in u.sources
+               if k in BODY_DIRECTIONS}  # fmt: skip
+    return _Widened(u.plugin, effects, log_mgh), error
 
 
 def _fit_rows(
@@ -254,25 +252,21 @@ def _fit_rows(
             if at_bound and ok:  # at a constraint: its SE is no interval
                 row.update(status="at bound", estimate=fit.estimates[q], se=np.nan)
             elif ok:
-                low, high = _interval(q, fit.estimates[q], se, reading.relative_se[q])
-                if widened is None:
-                    low, high = fit.ci95[q]
+                low, high = _wald95(reading)[q]
                 row.update(status="identified", estimate=fit.estimates[q], ci_low=low, ci_high=high)
             else:
                 row["status"] = "not identifiable"
+        norm = NORMALISED.get(q)
+        given = widened.effects.get(q, {}) if widened and np.isfinite(row["se"]) else {}
         for src in SOURCES:  # per 1 SD of each input source (NaN: not given, or no estimate)
-            got = widened.effects.get(q, {}) if widened is not None else {}
-            norm_got = widened.normalised_effects.get(q, {}) if widened is not None else {}
-            row[f"input_{src}"] = got.get(src, np.nan) if np.isfinite(row["se"]) else np.nan
-            norm_ok = q in NORMALISED and np.isfinite(row["se"])
-            row[f"normalised_input_{src}"] = norm_got.get(src, np.nan) if norm_ok else np.nan
-        rows.append(row)
-    for row in rows:
-        norm = NORMALISED.get(row["quantity"])
+            e = given.get(src, np.nan)
+            moved = e - widened.bound.values[q] * widened.log_mgh.get(src, 0.0) if given else e
+            row[f"input_{src}"] = e
+            row[f"normalised_input_{src}"] = moved / mgh if norm else np.nan
         row["normalised_unit"] = norm or ""
         for col in ("estimate", "se", "ci_low", "ci_high"):
             row[f"normalised_{col}"] = row[col] / mgh if norm else np.nan
-        if norm and widened is not None and np.isfinite(row["se"]):  # m g h errs too
+        if norm and given:  # over m g h, whose own error the body's m and h carry
             effects = [row[f"normalised_input_{src}"] for src in SOURCES]
             var = (row["se_data"] / mgh) ** 2 + sum(e**2 for e in effects if np.isfinite(e))
             n_se = float(np.sqrt(var))
@@ -281,12 +275,5 @@ def _fit_rows(
                 est = row["normalised_estimate"]
                 row["normalised_ci_low"] = est - Z95 * n_se
                 row["normalised_ci_high"] = est + Z95 * n_se
+        rows.append(row)
     return rows
-
-
-def _interval(q: str, value: float, se: float, relative_se: float) -> tuple[float, float]:
-    """Return the 95 % Wald interval of ``q``: an SD's from its logarithm's (positive)."""
-    if q in LOG_PARAMETERS:
-        with np.errstate(over="ignore"):  # an SD the data do not bound: (0, inf)
-            return value * np.exp(-Z95 * relative_se), value * np.exp(Z95 * relative_se)
-    return value - Z95 * se, value + Z95 * se
