@@ -227,6 +227,7 @@ Identification (:mod:`quietstance.identification`)
    identification.whittle_inputs.input_uncertainty   -- held inputs' uncertainty: SEs, bound
    identification.whittle_inputs.InputUncertainty    -- the inputs' sensitivity, plug-in SEs, bound
    identification.whittle_inputs.BODY_INPUTS         -- the body's inputs: m, h and the shape
+   identification.whittle_inputs.BODY_DIRECTIONS     -- their moves of log m g h and log I
    identification.grid_fits.fit_delayed_pid_grid     -- model 2 over a sensor-noise grid
    identification.grid_fits.fit_delay_free_grid      -- model 1 over a sensor-noise grid
    identification.grid_fits.scan_inv_omega_n         -- 1/wn by fit, one pass

@@ -54,7 +54,7 @@ from .._checks import names as names_checked
 from .whittle_bound import COMBINATIONS, WhittleBound, _bound, _design, _inverse, _Problem, _setup
 from .whittle_spectrum import LOG_PARAMETERS, PARAMETERS, SpectrumModel, check_parameters
 
-__all__ = ["BODY_INPUTS", "InputUncertainty", "input_uncertainty"]
+__all__ = ["BODY_DIRECTIONS", "BODY_INPUTS", "InputUncertainty", "input_uncertainty"]
 
 FloatArray = NDArray[np.float64]
 
