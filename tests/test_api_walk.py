@@ -568,6 +568,16 @@ VALID: dict[str, Callable[[], dict[str, Any]]] = {
         transient=0.1,
         differentiator=_diff(),
     ),  # fmt: skip
+    "simulation.recording.record_batch": lambda: dict(
+        systems=_systems(),
+        noise_taus=np.array([[5.0, 5.0, 0.25]]),
+        amplitudes=np.array([[0.002, 2.0, 0.5]]),
+        keys=[(0,)],
+        seed=1,
+        dt=0.001,
+        duration=0.3,
+        transient=0.1,
+    ),  # fmt: skip
     "simulation.plan.simulation_plan": lambda: dict(
         accepted=_config_table(), settings=np.array([[5.0, 5.0, 0.25]])
     ),

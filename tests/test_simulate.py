@@ -25,6 +25,7 @@ from quietstance.simulation import (
     simulation_plan,
 )
 from quietstance.simulation.kernel import CHUNK, discretised_loop
+from quietstance.simulation.recording import record_batch
 
 CONFIGS = [  # accepted configurations of the Appendix 2 grid
     {
@@ -397,6 +398,59 @@ def test_a_recording_skips_the_covariances_and_keeps_only_its_series_bit_for_bit
     np.testing.assert_array_equal(rates.examples[1][1], full.examples[1][names.index("com")])
     np.testing.assert_array_equal(rates.cov[:, :2], full.cov[:, :2])
     assert np.isnan(rates.cov[:, 2:]).all()
+
+
+@pytest.mark.parametrize("derivative_n", [np.inf, 40.0], ids=["ideal-D", "filtered-D"])
+def test_a_recording_is_the_paths_summed_at_their_amplitudes(derivative_n):
+    """record_batch's one pass is simulate_batch's three unit paths, each scaled by its
+    amplitude and summed (linearity), to rounding: a source of amplitude 0 drops out, and
+    a system with other gains under the same key (a variant, its draws kept) too."""
+    kwargs = dict(stream="masani2014_sim", seed=3, dt=0.001, duration=6.0, transient=1.0)
+    systems, taus = _systems(CONFIGS, derivative_n=derivative_n), np.tile(TAUS, (3, 1))
+    amplitudes = np.array([[0.004, 3.0, 0.5], [0.0, 0.0, 15.0], [0.002, 0.0, 0.2]])
+    keys = [(5, 0), (5, 1), (6, 0)]
+    paths = simulate_batch(systems, taus, keys=keys, differentiator=None, rates=False,
+                           covariances=False, example_systems=[0, 1, 2], example_window=6.0,
+                           example_quantities=["com", "cop"], **kwargs)  # fmt: skip
+    theta, torque = record_batch(systems, taus, amplitudes, keys=keys, **kwargs)
+    assert theta.shape == torque.shape == (3, 6000)
+    for b, cfg in enumerate(CONFIGS):
+        com, cop = amplitudes[b] @ paths.examples[b][0], amplitudes[b] @ paths.examples[b][1]
+        np.testing.assert_allclose(theta[b] * cfg["h"], com, rtol=0,
+                                   atol=1e-12 * np.ptp(com))  # fmt: skip
+        np.testing.assert_allclose(torque[b] / (cfg["m"] * 9.81), cop, rtol=0,
+                                   atol=1e-12 * np.ptp(cop))  # fmt: skip
+    # the first system again with other gains, under the first key: its draws are reused
+    variant = _systems([dict(CONFIGS[0], k=750.0, kp=50.0)], derivative_n=derivative_n)
+    again = simulate_batch(variant, taus[:1], keys=keys[:1], differentiator=None, rates=False,
+                           covariances=False, example_systems=[0], example_window=6.0,
+                           example_quantities=["com"], **kwargs)  # fmt: skip
+    theta_v, _ = record_batch(variant, taus[:1], amplitudes[:1], keys=keys[:1], **kwargs)
+    com_v = amplitudes[0] @ again.examples[0][0]
+    np.testing.assert_allclose(theta_v[0] * CONFIGS[0]["h"], com_v, rtol=0,
+                               atol=1e-12 * np.ptp(com_v))  # fmt: skip
+    assert np.abs(theta_v[0] - theta[0]).max() > 1e-3 * np.ptp(theta[0])  # other gains
+
+
+@pytest.mark.bad_input(
+    "library",
+    "`record_batch`'s `amplitudes` negative, NaN or not one row of three per system",
+    "`ValueError` naming `amplitudes` and the shape or range expected",
+)
+@pytest.mark.parametrize(
+    ("amplitudes", "message"),
+    [
+        (np.array([[0.004, -3.0, 0.5]]), "amplitudes"),
+        (np.array([[0.004, np.nan, 0.5]]), "amplitudes"),
+        (np.array([[0.004, 3.0]]), r"amplitudes must have shape \(1, 3\)"),
+        (np.array([[0.004, 3.0, 0.5]] * 2), r"amplitudes must have shape \(1, 3\)"),
+    ],
+    ids=["negative", "nan", "two-sources", "two-rows"],
+)
+def test_bad_recording_amplitudes_are_refused(amplitudes, message):
+    with pytest.raises(ValueError, match=message):
+        record_batch(_systems(CONFIGS[:1]), TAUS[None, :], amplitudes, keys=[(0,)], dt=0.001,
+                     duration=1.0, transient=0.1)  # fmt: skip
 
 
 @pytest.mark.bad_input(

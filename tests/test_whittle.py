@@ -13,11 +13,16 @@ import functools
 import numpy as np
 import pytest
 from continuous_body import AVERAGE, MASANI, simulate_lab
-from scipy.signal import TransferFunction, butter, freqresp, sosfiltfilt, welch
+from scipy.signal import TransferFunction, butter, freqresp, sosfiltfilt, sosfreqz, welch
 
 from quietstance.identification.whittle import fit_whittle
 from quietstance.identification.whittle_bound import SingularInformationError, whittle_crlb
-from quietstance.identification.whittle_spectrum import PARAMETERS, SpectrumModel, sway_spectrum
+from quietstance.identification.whittle_spectrum import (
+    PARAMETERS,
+    SpectrumModel,
+    filter_weight,
+    sway_spectrum,
+)
 from quietstance.models.pendulum_loop import LoopGains, closed_loop_noise_responses
 
 FS = 100.0
@@ -88,6 +93,20 @@ def test_closed_form_gradient_matches_central_differences(recording):
             up[name], down[name] = p[name] + h, p[name] - h
         numeric = (model.spectrum(up) - model.spectrum(down)) / (2 * h)
         assert np.max(np.abs(numeric - ds[i]) / s) < 1e-6, name
+
+
+@pytest.mark.parametrize(
+    "order, cutoff, rate, passes", [(4, 10.0, 1000.0, 2), (4, 10.0, 100.0, 1), (2, 5.0, 100.0, 2)]
+)
+def test_digital_filter_weight_is_scipys_butterworth(order, cutoff, rate, passes):
+    """The closed-form bilinear Butterworth power against SciPy's design and response,
+    at frequencies below and above rate / 2 (the alias points' images)."""
+    g = np.linspace(0.0, 1.4 * rate, 3001)
+    _, h = sosfreqz(butter(order, cutoff, fs=rate, output="sos"), worN=g, fs=rate)
+    expected = (np.abs(h) ** 2) ** passes
+    got = filter_weight(g, (cutoff, order, passes), rate)
+    np.testing.assert_allclose(got, expected, rtol=1e-10, atol=1e-14)
+    assert got[0] == 1.0 and got[np.argmin(np.abs(g - rate / 2))] < 1e-20  # DC, the zeros
 
 
 def test_aliasing_truncation_is_small():

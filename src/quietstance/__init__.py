@@ -76,6 +76,7 @@ Simulation (:mod:`quietstance.simulation`)
    simulation.systems.BatchSystems        -- a batch of systems
    simulation.batch.SimulationResult      -- per-source covariances and examples
    simulation.batch.simulate_batch        -- simulate a batch, three sources each
+   simulation.recording.record_batch      -- a batch's lean and torque, sources summed
    simulation.plan.PLAN_COLUMNS           -- the columns of a plan
    simulation.plan.KEY_COLUMNS            -- what seeds a simulation
    simulation.plan.REPORT_UNITS           -- RMS columns and their units

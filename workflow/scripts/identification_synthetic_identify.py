@@ -44,7 +44,9 @@ common = {
 }
 changed = changed_subjects(default, variant)
 mine = [i for i in range(len(default)) if i % chunks == item - 1]
-mine_variant = [i for i in range(len(changed)) if i % chunks == item - 1]
+# each changed subject is identified in its default twin's chunk, right after it: the
+# twin's recordings share its noise draws (the same id), which the simulator keeps
+twin = {str(row["id"]): row for row in changed.to_dict("records")}
 ml = p.ml
 ml_common = {
     "fits": ml["fits"],
@@ -67,7 +69,7 @@ simulation = {
     for k in ("n_trials", "transient", "fs", "loop", "noise_taus", "white_sd_n3", "seed")
 }
 started = time.perf_counter()
-tables, ident, ml_tables, ml_seconds = [], [], [], 0.0
+tables, ident, ml_tables, ml_seconds, n_variant = [], [], [], 0.0, 0
 for done, i in enumerate(mine, start=1):
     subject = default.iloc[i].to_dict()
     recorded = {
@@ -105,6 +107,17 @@ for done, i in enumerate(mine, start=1):
             target=float(s["identifiable_se"]),
         )
     )
+    if str(subject["id"]) in twin:
+        n_variant += 1
+        tables.append(
+            identify_subject(
+                twin[str(subject["id"])],
+                durations=[max(s["durations"])],
+                laser_sds=[s["default_sensors"]["laser_d"]],
+                cop_sds=[s["default_sensors"]["cop_ap"]],
+                **common,
+            ).assign(cohort="variant")
+        )
     log.info(
         "%d/%d subjects identified (%.0f s, of which ML %.0f s)",
         done,
@@ -112,23 +125,12 @@ for done, i in enumerate(mine, start=1):
         time.perf_counter() - started,
         ml_seconds,
     )
-for i in mine_variant:
-    subject = changed.iloc[i].to_dict()
-    tables.append(
-        identify_subject(
-            subject,
-            durations=[max(s["durations"])],
-            laser_sds=[s["default_sensors"]["laser_d"]],
-            cop_sds=[s["default_sensors"]["cop_ap"]],
-            **common,
-        ).assign(cohort="variant")
-    )
 log.info(
     "chunk %d of %d: %d subjects, %d of the variant cohort, in %.1f s",
     item,
     chunks,
     len(mine),
-    len(mine_variant),
+    n_variant,
     time.perf_counter() - started,
 )
 columns = [

@@ -51,14 +51,12 @@ not where it is small.
 
 from __future__ import annotations
 
-import functools
 from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
 from numba import njit
 from numpy.typing import ArrayLike, NDArray
-from scipy.signal import butter, sosfreqz
 
 from .._checks import array, integer, real
 from ..models.body import STANDARD_GRAVITY
@@ -159,23 +157,26 @@ def _lowpass(lowpass: Mapping[str, Any] | None) -> tuple[float, int, int] | None
     return cutoff, order, 2 if zero_phase else 1
 
 
-@functools.lru_cache(maxsize=16)
-def _sos(order: int, cutoff: float, rate: float) -> FloatArray:
-    return butter(order, cutoff, fs=rate, output="sos")
-
-
 def filter_weight(
     g: FloatArray, lowpass: tuple[float, int, int] | None, rate: float | None
 ) -> FloatArray:
-    """|H(g)|^(2 passes) of the Butterworth: analog if ``rate`` is None, else digital."""
+    """|H(g)|^(2 passes) of the Butterworth: analog if ``rate`` is None, else digital.
+
+    The digital filter is ``scipy.signal.butter(order, cutoff, fs=rate)``: the analog
+    prototype through the bilinear transform with the cutoff prewarped, whose power is
+    exactly 1 / (1 + (tan(pi g / rate) / tan(pi cutoff / rate))^(2 order)) (its zeros
+    at rate / 2, periodic in g with period rate); a test holds it to
+    ``scipy.signal.sosfreqz``'s within 1e-12.
+    """
     if lowpass is None:
         return np.ones_like(g)
     cutoff, order, passes = lowpass
     if rate is None:
-        power = 1.0 / (1.0 + (np.abs(g) / cutoff) ** (2 * order))
+        ratio = np.abs(g) / cutoff
     else:
-        _, h = sosfreqz(_sos(order, cutoff, rate), worN=np.abs(g).ravel(), fs=rate)
-        power = (np.abs(h) ** 2).reshape(g.shape)
+        with np.errstate(divide="ignore"):  # tan is infinite at rate / 2: the zeros
+            ratio = np.abs(np.tan(np.pi * g / rate)) / np.tan(np.pi * cutoff / rate)
+    power = 1.0 / (1.0 + ratio ** (2 * order))
     return power**passes
 
 

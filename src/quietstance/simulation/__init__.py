@@ -1,6 +1,6 @@
 """Simulation of the delayed-PID pendulum loop: compiled kernel, batch API and plans.
 
-Tools layer: knows no study. Seven modules, one per level:
+Tools layer: knows no study. Eight modules, one per level:
 
 - :mod:`.noise` -- the three unit noise sources: their draws and OU recursion;
 - :mod:`.kernel` -- the exact discretisation and the compiled (Numba) time loop;
@@ -11,6 +11,8 @@ Tools layer: knows no study. Seven modules, one per level:
   :func:`run_plan`;
 - :mod:`.mix` -- its covariances mixed into RMS values for any noise amplitudes
   (:func:`mix_rms`, :func:`mix_rms_batch`);
+- :mod:`.recording` -- :func:`record_batch`: a batch's lean and torque under its
+  noises at their amplitudes, the three sources summed in one pass (a recording's);
 - :mod:`.lab` -- a simulated body recorded as a lab records it: its low-pass, then its
   rate (:func:`lab_record`).
 """
@@ -30,6 +32,7 @@ from .plan import (
     simulation_key,
     simulation_plan,
 )
+from .recording import record_batch
 from .systems import BatchSystems
 
 __all__ = [
@@ -46,6 +49,7 @@ __all__ = [
     "mix_rms",
     "mix_rms_batch",
     "noise_settings",
+    "record_batch",
     "ou_from_innovations",
     "ou_innovations",
     "run_plan",

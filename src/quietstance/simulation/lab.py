@@ -25,7 +25,6 @@ import functools
 import numpy as np
 from numba import njit
 from numpy.typing import ArrayLike, NDArray
-from scipy.signal import butter, sosfilt_zi
 
 from .._checks import array, integer, real
 
@@ -73,6 +72,8 @@ def sampling_stride(dt: float, fs: float) -> int:
 @functools.lru_cache(maxsize=32)
 def _butter(order: int, cutoff_hz: float, rate: float) -> tuple[FloatArray, FloatArray]:
     """Return the Butterworth's sections and their unit-step initial states (read-only)."""
+    from scipy.signal import butter, sosfilt_zi  # when used: it costs ~1 s to import
+
     sos = butter(order, cutoff_hz, fs=rate, output="sos")
     zi = sosfilt_zi(sos)
     sos.flags.writeable = zi.flags.writeable = False

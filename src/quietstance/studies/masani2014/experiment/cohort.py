@@ -26,8 +26,9 @@ from ....models.body import STANDARD_GRAVITY, anthropometry
 from ....models.pendulum_loop import LoopGains
 from ....rng import make_rng
 from ....screening import frequency_grid, screen
-from ....simulation import SOURCES, BatchSystems, lab_record, simulate_batch
+from ....simulation import SOURCES, BatchSystems, lab_record
 from ....simulation.lab import sampling_stride
+from ....simulation.recording import record_batch
 
 __all__ = ["DEFAULT_BOUNDS", "draw_cohort", "passive_damping", "record_subject"]
 
@@ -378,32 +379,23 @@ def record_subject(
         real(f"sensor_sd['{channel}']", sensor_sd[channel], minimum=0)
     systems = _trial_systems(subject, n, b=b, tau=tau, g=g, derivative_n=derivative_n)
     subject_id = str(subject["id"])
-    result = simulate_batch(
+    sd = np.array([real(f"subject['sd_{s}']", subject[f"sd_{s}"], minimum=0) for s in SOURCES])
+    # the three sources summed at the subject's amplitudes, in one pass (a source of
+    # zero amplitude, e.g. the identification's white design's n1 and n2, costs nothing)
+    thetas, torques = record_batch(
         systems,
         np.tile(np.asarray(noise_taus, float), (n, 1)),
+        np.tile(sd, (n, 1)),
         keys=[(subject_id, trial) for trial in range(n)],
         seed=seed,
         stream=STREAM,
         dt=step,
         duration=duration,
         transient=transient,
-        differentiator=None,  # the raw signals differentiate nothing: COP and COM only
-        rates=False,
-        covariances=False,  # a recording needs the series only
-        example_systems=list(range(n)),
-        example_window=duration,
-        example_stride=1,
-        example_quantities=("cop", "com"),
-        # a source of zero amplitude (the identification's white design) is not simulated
-        sources=[float(subject[f"sd_{s}"]) != 0.0 for s in SOURCES],
     )
-    sd = np.array([subject[f"sd_{s}"] for s in SOURCES])
-    q_cop, q_com = 0, 1  # the rows of example_quantities
     trials = []
     for trial in range(n):
-        series = result.examples[trial]  # (2, 3, samples)
-        theta = sd @ series[q_com] / subject["true_h"]
-        torque = sd @ series[q_cop] * subject["true_m"] * g
+        theta, torque = thetas[trial], torques[trial]
         if stride > 1 or lowpass is not None:
             theta, torque = lab_record(np.stack([theta, torque]), step, fs, **dict(lowpass or {}))
         rng = make_rng(seed, "sensors", subject_id, trial)
