@@ -9,9 +9,11 @@ import pytest
 from scipy import stats as sps
 
 from quietstance.models.body import Anthropometry, anthropometry
+from quietstance.models.pendulum_loop import LoopGains
 from quietstance.posturography import Differentiator
 from quietstance.recordings import RecordingError, write_recordings
 from quietstance.recordings.checks import check_trial
+from quietstance.rng import make_rng
 from quietstance.screening import screen
 from quietstance.stats import group_tests, regressions
 from quietstance.studies.masani2014.experiment.analysis import analyse_recordings, analyse_trial
@@ -63,6 +65,42 @@ def _record(cohort, sensors, duration=12.0, n_trials=1):
 
 
 NO_NOISE = {"cop_ap": 0.0, "f_ap": 0.0, "laser_d": 0.0}
+
+
+def test_the_cohorts_gains_are_a_one_by_one_search_of_each_subjects_draws():
+    """draw_cohort screens many candidates at once; the reference here draws each
+    subject's candidates one by one from its own generator and screens each alone,
+    keeping the first accepted: the same gains, draws and later draws (the noise SDs).
+    A wide, mostly rejected group needs several rounds; one group draws its own b."""
+    wide = dict(GROUP, n=6, gains=dict(GROUP["gains"], kp=[100.0, 40.0], k=[400.0, 80.0]))
+    own_b = dict(GROUP, gains=dict(GROUP["gains"], b=[50.0, 10.0]))
+    body = {"laser_height_fraction": 0.59, "deviation_sd": {"m": 0.01, "h": 0.02, "k": 0.05}}
+    cohort = draw_cohort({"young": wide, "elderly": own_b}, body, SCREEN, seed=7, b=5.0,
+                         tau=0.08)  # fmt: skip
+    assert cohort["draws"].max() > 8  # past the first round of candidates
+    for _, row in cohort.iterrows():
+        group = {"young": wide, "elderly": own_b}[row["group"]]
+        rng = make_rng(7, "cohort", row["group"], int(row["id"][1:]) - 1)
+        # the person: age, height and weight (one draw each: all within their bounds
+        # here), then m, h and the shape
+        rng.standard_normal(6)
+        for draws in range(1, 1001):  # noqa: B007 - the count is checked after the loop
+            cfg = group["gains"]
+            gains = {n: max(0.0, rng.normal(*cfg[n])) for n in ("kp", "ki", "kd", "k")}
+            inv_wn = float(np.clip(rng.normal(*cfg["inv_omega_n"]), 0.05, 0.3))
+            b = max(0.0, rng.normal(*cfg["b"])) if "b" in cfg else 5.0
+            one = LoopGains(**{n: [v] for n, v in gains.items()}, b=b, tau=0.08,
+                            inv_omega_n=[inv_wn], mgh=[row["true_m"] * 9.81 * row["true_h"]],
+                            inertia=[row["true_inertia"]])  # fmt: skip
+            if bool(screen(one)["accepted_upper"].iloc[0]):
+                break
+        assert draws == row["draws"]
+        for n, v in gains.items():
+            assert row[n] == v
+        assert row["inv_omega_n"] == inv_wn
+        sd_n1 = group["noise_sd"]["n1"][0] * np.exp(group["noise_sd"]["n1"][1]
+                                                    * rng.standard_normal())  # fmt: skip
+        assert row["sd_n1"] == sd_n1
 
 
 def test_eqs_1_and_2_hold_on_noise_free_data_with_exact_anthropometry():

@@ -15,6 +15,7 @@ in the recording format of :mod:`quietstance.recordings`.
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -145,33 +146,34 @@ def draw_cohort(
             if key in screening
         }
     )
-    rows = []
+    loop = {"b": b, "tau": tau, "g": g, "derivative_n": derivative_n}
+    subjects = []
     for group, cfg in groups.items():
         for j in range(int(cfg["n"])):
             rng = make_rng(seed, "cohort", group, j)
             person = _draw_person(rng, cfg, body_cfg, bounds, str(group))
-            loop = {"b": b, "tau": tau, "g": g, "derivative_n": derivative_n}
-            gains, inv_wn, draws = _draw_gains(
-                rng, cfg["gains"], person, loop, screening, omega, max_draws, j, group
-            )
-            sd = {
-                s: float(
-                    cfg["noise_sd"][s][0] * np.exp(cfg["noise_sd"][s][1] * rng.standard_normal())
-                )
-                for s in SOURCES
+            subjects.append((group, j, cfg, rng, person))
+    accepted = _draw_all_gains(subjects, loop, screening, omega, max_draws)
+    rows = []
+    for (group, j, cfg, rng, person), (gains, inv_wn, draws) in zip(
+        subjects, accepted, strict=True
+    ):
+        sd = {
+            s: float(cfg["noise_sd"][s][0] * np.exp(cfg["noise_sd"][s][1] * rng.standard_normal()))
+            for s in SOURCES
+        }
+        rows.append(
+            {
+                "id": f"{group[0].upper()}{j + 1:02d}",
+                "group": group,
+                "sex": "F" if j < int(cfg["n_female"]) else "M",
+                **person,
+                **gains,
+                "inv_omega_n": inv_wn,
+                "draws": draws,
+                **{f"sd_{s}": v for s, v in sd.items()},
             }
-            rows.append(
-                {
-                    "id": f"{group[0].upper()}{j + 1:02d}",
-                    "group": group,
-                    "sex": "F" if j < int(cfg["n_female"]) else "M",
-                    **person,
-                    **gains,
-                    "inv_omega_n": inv_wn,
-                    "draws": draws,
-                    **{f"sd_{s}": v for s, v in sd.items()},
-                }
-            )
+        )
     return pd.DataFrame(rows)
 
 
@@ -205,49 +207,86 @@ def _draw_person(
     }
 
 
-def _draw_gains(
-    rng: np.random.Generator,
-    cfg: Mapping[str, Any],
-    person: Mapping[str, float],
+GAIN_ROUND = 8
+"""Candidate gains drawn per subject and screened together in each round."""
+
+
+def _candidate(rng: np.random.Generator, cfg: Mapping[str, Any]) -> tuple[dict[str, float], float]:
+    """Draw one candidate: the gains (b last, for a group that draws its own) and 1/wn."""
+    gains = {name: max(0.0, rng.normal(*cfg[name])) for name in ("kp", "ki", "kd", "k")}
+    inv_wn = float(np.clip(rng.normal(*cfg["inv_omega_n"]), 0.05, 0.3))
+    if "b" in cfg:  # a group's own passive damping (drawn last, so that groups
+        # without one draw exactly as before)
+        gains["b"] = max(0.0, rng.normal(*cfg["b"]))
+    return gains, inv_wn
+
+
+def _draw_all_gains(
+    subjects: list[tuple[Any, int, Mapping[str, Any], np.random.Generator, dict[str, float]]],
     loop: Mapping[str, float],
     screening: Mapping[str, Any],
     omega: np.ndarray,
     max_draws: int,
-    j: int,
-    group: str,
-) -> tuple[dict[str, float], float, int]:
-    """Draw gains and 1/wn until the screen accepts them; return them and the draws."""
-    m_true, h_true = person["true_m"], person["true_h"]
-    for attempt in range(max_draws):
-        gains = {name: max(0.0, rng.normal(*cfg[name])) for name in ("kp", "ki", "kd", "k")}
-        inv_wn = float(np.clip(rng.normal(*cfg["inv_omega_n"]), 0.05, 0.3))
-        if "b" in cfg:  # a group's own passive damping (drawn last, so that groups
-            # without one draw exactly as before)
-            gains["b"] = max(0.0, rng.normal(*cfg["b"]))
+) -> list[tuple[dict[str, float], float, int]]:
+    """Draw each subject's gains and 1/wn until the screen accepts them, all at once.
+
+    Each subject draws candidates from its own generator, one after another, and keeps
+    the first the screen accepts (its number of draws recorded). The candidates of every
+    subject still drawing are screened together, ``GAIN_ROUND`` per subject per round,
+    from a copy of its generator; the generator itself then draws exactly the
+    candidates up to the accepted one, so it ends where a one-by-one search would, and
+    the screen judges each configuration alone: the same gains, draws and later draws.
+    """
+    reading = f"accepted_{screening['gain_margin_reading']}"
+    found: list[tuple[dict[str, float], float, int] | None] = [None] * len(subjects)
+    done = [0] * len(subjects)
+    for _ in range(max_draws):  # each round draws at least one candidate per subject
+        pending = [i for i, f in enumerate(found) if f is None]
+        if not pending:
+            break
+        batch = []
+        for i in pending:
+            _, _, cfg, rng, _ = subjects[i]
+            ahead = copy.deepcopy(rng)
+            k = min(GAIN_ROUND, max_draws - done[i])
+            batch += [(i, *_candidate(ahead, cfg["gains"])) for _ in range(k)]
         verdict = screen(
             LoopGains(
-                kp=[gains["kp"]],
-                ki=[gains["ki"]],
-                kd=[gains["kd"]],
-                k=[gains["k"]],
-                b=float(gains.get("b", loop["b"])),
+                kp=[c[1]["kp"] for c in batch],
+                ki=[c[1]["ki"] for c in batch],
+                kd=[c[1]["kd"] for c in batch],
+                k=[c[1]["k"] for c in batch],
+                b=[float(c[1].get("b", loop["b"])) for c in batch],
                 tau=float(loop["tau"]),
-                inv_omega_n=[inv_wn],
-                mgh=[m_true * loop["g"] * h_true],
-                inertia=[person["true_inertia"]],
+                inv_omega_n=[c[2] for c in batch],
+                mgh=[subjects[c[0]][4]["true_m"] * loop["g"] * subjects[c[0]][4]["true_h"]
+                     for c in batch],
+                inertia=[subjects[c[0]][4]["true_inertia"] for c in batch],
                 derivative_n=float(loop["derivative_n"]),
             ),
             phase_margin_deg=screening["phase_margin_deg"],
             gain_margin_db=screening["gain_margin_db"],
             omega=omega,
-        )
-        if bool(verdict[f"accepted_{screening['gain_margin_reading']}"].iloc[0]):
-            return gains, inv_wn, attempt + 1
-    raise ValueError(
-        f"no accepted gains for subject {j} of group {group!r} in {max_draws} "
-        f"draws: the gains of 'masani2014.experiment.groups.{group}.gains' are "
-        "mostly unstable or below the screen's margins"
-    )
+        )[reading].to_numpy(bool)  # fmt: skip
+        for i in pending:
+            _, _, cfg, rng, _ = subjects[i]
+            mine = [n for n, c in enumerate(batch) if c[0] == i]
+            ok = [n for n in mine if verdict[n]]
+            taken = mine.index(ok[0]) + 1 if ok else len(mine)
+            for _ in range(taken):  # the generator draws what the search used
+                _candidate(rng, cfg["gains"])
+            done[i] += taken
+            if ok:
+                found[i] = (batch[ok[0]][1], batch[ok[0]][2], done[i])
+        for i in pending:
+            if found[i] is None and done[i] >= max_draws:
+                group, j = subjects[i][0], subjects[i][1]
+                raise ValueError(
+                    f"no accepted gains for subject {j} of group {group!r} in {max_draws} "
+                    f"draws: the gains of 'masani2014.experiment.groups.{group}.gains' are "
+                    "mostly unstable or below the screen's margins"
+                )
+    return [f for f in found if f is not None]
 
 
 def passive_damping(subject: Mapping[str, Any], b: float) -> float:
