@@ -32,6 +32,8 @@ _CONDITIONS = {
     ("Closed", "Foam"): "#9467bd",
 }
 _SIGNALS = {"torque": ("o", True), "lean": ("s", False)}
+_REFERENCE_STYLES = [":", "--", "-.", (0, (6, 2, 1, 2, 1, 2))]
+"""One line style per published value, in the references' order (named in the legend)."""
 
 
 def plot_realdata_ml(
@@ -48,7 +50,9 @@ def plot_realdata_ml(
         :func:`~.realdata_ml.fit_hbedb_ml`'s rows (the pooled fits of ``reading``).
     references : sequence of mapping
         Published values: ``kind`` ("stiffness" or "damping"), ``value`` (over m g h)
-        and ``source``, drawn as dotted lines on the panels of their kind.
+        and ``source``, drawn as lines on the panels of their kind, one style each, the
+        sources named in the figure's legend (no label inside a panel, where close
+        values would overlap).
     reading : str, default "population"
         The reading drawn.
 
@@ -75,7 +79,11 @@ def plot_realdata_ml(
     groups = pooled.drop_duplicates("subject").set_index("subject")["group"]
     keys = [(c, s) for c in _CONDITIONS for s in _SIGNALS]
     width = 0.8 / len(keys)
-    fig, axes = plt.subplots(2, 3, figsize=(13, 7), sharex=True)
+    fig, axes = plt.subplots(2, 3, figsize=(13, 7.6), sharex=True)
+    styles = {
+        str(r["source"]): _REFERENCE_STYLES[i % len(_REFERENCE_STYLES)]
+        for i, r in enumerate(references)
+    }
     for ax, (kind, quantity, label) in zip(axes.flat, ML_PANELS, strict=True):
         sub = pooled[pooled["quantity"] == quantity]
         n_no = 0
@@ -105,18 +113,9 @@ def plot_realdata_ml(
                     lw=0.8,
                     mfc=color if filled else "white",
                 )
-        refs = sorted((r for r in references if r["kind"] == kind), key=lambda r: r["value"])
-        for i, ref in enumerate(refs):  # labels of close values alternate above and below
-            ax.axhline(float(ref["value"]), ls=":", lw=1, color="0.3")
-            ax.annotate(
-                str(ref["source"]),
-                (0.99, float(ref["value"])),
-                xycoords=("axes fraction", "data"),
-                ha="right",
-                va="bottom" if i % 2 else "top",
-                fontsize=5.5,
-                color="0.3",
-            )
+        for ref in references:  # each value's own line style, named in the legend
+            if ref["kind"] == kind:
+                ax.axhline(float(ref["value"]), lw=1, color="0.35", ls=styles[str(ref["source"])])
         ax.set_ylabel(label, fontsize=8)
         ax.set_title(f"{quantity}: {n_no} fit(s) not identifiable (x)", fontsize=8, loc="left")
         ax.grid(alpha=0.25, lw=0.5)
@@ -131,9 +130,18 @@ def plot_realdata_ml(
         )
         for sig, (m, f) in _SIGNALS.items()
     ]
-    fig.legend(handles=handles, loc="lower center", ncol=6, fontsize=7, frameon=False)
+    fig.legend(
+        handles=handles, loc="lower center", bbox_to_anchor=(0.5, 0.05), ncol=6, fontsize=7,
+        frameon=False,
+    )  # fmt: skip
+    lines = [
+        plt.Line2D([], [], color="0.35", lw=1, ls=style, label=source)
+        for source, style in styles.items()
+    ]
+    if lines:
+        fig.legend(handles=lines, loc="lower center", ncol=2, fontsize=7, frameon=False)
     fig.suptitle(
         f"HBEDB, ML ({reading} reading): per subject and condition, trials pooled", fontsize=9
     )
-    fig.tight_layout(rect=(0, 0.05, 1, 0.97))
+    fig.tight_layout(rect=(0, 0.1, 1, 0.97))
     return fig
