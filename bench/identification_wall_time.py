@@ -28,8 +28,8 @@ so run it in the background)::
         --baseline fa7d3e1 --baseline 3174584 --runs 1 > bench.log 2>&1 &
 
 ``fa7d3e1`` is the study when issue 22 was written (no likelihood fits), ``3174584``
-the study with its likelihood fits before its speed-up (the same outputs as this
-checkout, byte for byte).
+the study with its likelihood fits before its speed-up (the same outputs, byte for
+byte, until ``2f9d5e7``, whose one-pass recordings moved them at rounding).
 """
 
 from __future__ import annotations

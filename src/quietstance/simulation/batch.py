@@ -191,21 +191,11 @@ def simulate_batch(
     seed = integer("seed", seed, minimum=0)
     example_window = real("example_window", example_window, minimum=0)
     progress_every = real("progress_every", progress_every, minimum=0, strict=True)
-    delay, n_transient, n_steps = _steps(systems, dt, duration, transient)
-    filtered = _derivative_form(systems)
+    loops = _Loops(systems, dt, duration, transient)
+    n_transient, n_steps = loops.n_transient, loops.n_steps
     noise_taus = _check_noise(systems.size, noise_taus, keys, noise_values)
-    derivative_n = np.asarray(systems.derivative_n, dtype=float)
-    phi, gam = discretised_loop(
-        systems.inv_omega_n,
-        systems.m * systems.g * systems.h,
-        systems.k,
-        systems.b,
-        systems.inertia,
-        systems.derivative_n if filtered else None,
-        dt,
-    )
     settings = RunSettings(
-        filtered=filtered,
+        filtered=loops.filtered,
         rates=_check_flag("rates", rates),
         sos=_smoothing(differentiator, rates, dt),
         dt=dt,
@@ -221,11 +211,6 @@ def simulate_batch(
         raise ValueError(f"sources must be three booleans (n1, n2, n3); got {sources!r}")
     n_ex = int(round(example_window / dt)) // max(1, example_stride)
     wanted = {int(e) for e in example_systems}
-    fields = {
-        name: np.asarray(getattr(systems, name), dtype=float)
-        for name in ("h", "m", "inertia", "kp", "ki", "kd", "k", "b", "inv_omega_n")
-    }
-    nms_cache: dict[float, tuple[np.ndarray, np.ndarray]] = {}
     cov = np.empty((systems.size, len(QUANTITIES), 3, 3)) if settings.covariances else None
     examples: dict[int, np.ndarray] = {}
     progress = _Progress(label, systems.size, progress_every)
@@ -236,25 +221,13 @@ def simulate_batch(
             xi = ou_innovations(make_rng(seed, stream, *keys[bi]), n_steps)
             ou_a = np.exp(-dt / noise_taus[bi])
             noise = NoiseInputs(xi, ou_a, np.sqrt(1.0 - ou_a**2), active)
-        iw = float(fields["inv_omega_n"][bi])
-        if iw not in nms_cache:
-            nms_cache[iw] = nms_discrete(iw, dt, form="state_space")
         acc = Accumulators(
             gram=np.zeros((len(QUANTITIES), 3, 3)),
             sums=np.zeros((len(QUANTITIES), 3)),
             examples=np.zeros((len(ex_quantities), 3, n_ex if bi in wanted else 0)),
             example_rows=ex_rows,
         )
-        system = _coefficients(
-            fields,
-            bi,
-            systems.g,
-            derivative_n[bi] if filtered else 0.0,
-            int(delay[bi]),
-            (phi[bi], gam[bi]),
-            nms_cache[iw],
-        )
-        run_system(system, noise, settings, acc)
+        run_system(loops.coefficients(bi), noise, settings, acc)
         if cov is not None:
             cov[bi] = _covariance(acc, n_steps - n_transient, settings.rates)
         if bi in wanted:
@@ -265,6 +238,51 @@ def simulate_batch(
     return SimulationResult(
         cov=cov, examples=examples, example_time=np.arange(n_ex) * dt * max(1, example_stride)
     )
+
+
+class _Loops:
+    """A batch's loops discretised at dt, and each system's coefficients for a kernel.
+
+    The checks of the batch and the lengths (:func:`_steps`, :func:`_derivative_form`),
+    the exact discretisation of every system (:func:`.kernel.discretised_loop`) and each
+    system's :class:`SystemCoefficients`, its NMS filter designed once per 1/wn: what
+    :func:`simulate_batch` and :func:`.recording.record_batch` share.
+    """
+
+    def __init__(self, systems: BatchSystems, dt: float, duration: float, transient: float):
+        self.delay, self.n_transient, self.n_steps = _steps(systems, dt, duration, transient)
+        self.filtered = _derivative_form(systems)
+        self.systems, self.dt = systems, dt
+        self.derivative_n = np.asarray(systems.derivative_n, dtype=float)
+        self.phi, self.gam = discretised_loop(
+            systems.inv_omega_n,
+            systems.m * systems.g * systems.h,
+            systems.k,
+            systems.b,
+            systems.inertia,
+            systems.derivative_n if self.filtered else None,
+            dt,
+        )
+        self.fields = {
+            name: np.asarray(getattr(systems, name), dtype=float)
+            for name in ("h", "m", "inertia", "kp", "ki", "kd", "k", "b", "inv_omega_n")
+        }
+        self._nms: dict[float, tuple[np.ndarray, np.ndarray]] = {}
+
+    def coefficients(self, bi: int) -> SystemCoefficients:
+        """System ``bi``'s coefficients (:func:`_coefficients`)."""
+        iw = float(self.fields["inv_omega_n"][bi])
+        if iw not in self._nms:
+            self._nms[iw] = nms_discrete(iw, self.dt, form="state_space")
+        return _coefficients(
+            self.fields,
+            bi,
+            self.systems.g,
+            self.derivative_n[bi] if self.filtered else 0.0,
+            int(self.delay[bi]),
+            (self.phi[bi], self.gam[bi]),
+            self._nms[iw],
+        )
 
 
 def _steps(

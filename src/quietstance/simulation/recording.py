@@ -1,7 +1,7 @@
 """A recording's raw signals, the lean and the torque, under the loop's summed noise.
 
 Tools layer: imports NumPy, Numba and the batch's own pieces (:mod:`.batch`,
-:mod:`.kernel`, :mod:`.noise`); knows no study.
+:mod:`.kernel_inputs`, :mod:`.noise`); knows no study.
 
 :func:`.batch.simulate_batch` runs each noise source as its own path (three per system)
 so that any amplitudes can be mixed afterwards and the covariances kept. A recording
@@ -25,10 +25,8 @@ from numba import njit
 from numpy.typing import NDArray
 
 from .._checks import array, integer, real
-from ..models.neuromuscular import nms_discrete
 from ..rng import make_rng
-from .batch import _check_noise, _coefficients, _derivative_form, _Progress, _steps
-from .kernel import discretised_loop
+from .batch import _check_noise, _Loops, _Progress
 from .kernel_inputs import NoiseInputs, SystemCoefficients
 from .noise import ou_innovations
 from .systems import BatchSystems
@@ -113,49 +111,23 @@ def record_batch(
     dt = real("dt", dt, minimum=0, strict=True)
     seed = integer("seed", seed, minimum=0)
     progress_every = real("progress_every", progress_every, minimum=0, strict=True)
-    delay, n_transient, n_steps = _steps(systems, dt, duration, transient)
-    filtered = _derivative_form(systems)
+    loops = _Loops(systems, dt, duration, transient)
+    n_transient, n_steps = loops.n_transient, loops.n_steps
     noise_taus = _check_noise(systems.size, noise_taus, keys, None)
     amplitudes = array("amplitudes", amplitudes, ndim=2, minimum=0)
     if amplitudes.shape != (systems.size, 3):
         raise ValueError(f"amplitudes must have shape {(systems.size, 3)}; got {amplitudes.shape}")
-    derivative_n = np.asarray(systems.derivative_n, dtype=float)
-    phi, gam = discretised_loop(
-        systems.inv_omega_n,
-        systems.m * systems.g * systems.h,
-        systems.k,
-        systems.b,
-        systems.inertia,
-        systems.derivative_n if filtered else None,
-        dt,
-    )
-    fields = {
-        name: np.asarray(getattr(systems, name), dtype=float)
-        for name in ("h", "m", "inertia", "kp", "ki", "kd", "k", "b", "inv_omega_n")
-    }
     n_out = n_steps - n_transient
     theta = np.empty((systems.size, n_out))
     torque = np.empty((systems.size, n_out))
-    nms_cache: dict[float, tuple[np.ndarray, np.ndarray]] = {}
     progress = _Progress(label, systems.size, progress_every)
     for bi in range(systems.size):
         xi = _innovations(seed, stream, tuple(keys[bi]), n_steps)
         ou_a = np.exp(-dt / noise_taus[bi])
         amp = amplitudes[bi]
         noise = NoiseInputs(xi, ou_a, np.sqrt(1.0 - ou_a**2), amp != 0.0)
-        iw = float(fields["inv_omega_n"][bi])
-        if iw not in nms_cache:
-            nms_cache[iw] = nms_discrete(iw, dt, form="state_space")
-        system = _coefficients(
-            fields,
-            bi,
-            systems.g,
-            derivative_n[bi] if filtered else 0.0,
-            int(delay[bi]),
-            (phi[bi], gam[bi]),
-            nms_cache[iw],
-        )
-        _run_summed(system, noise, amp, filtered, dt, n_transient, theta[bi], torque[bi])
+        _run_summed(loops.coefficients(bi), noise, amp, loops.filtered, dt, n_transient,
+                    theta[bi], torque[bi])  # fmt: skip
         progress.update(bi + 1)
     return theta, torque
 
