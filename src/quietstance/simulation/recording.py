@@ -173,7 +173,7 @@ def _run_summed(
     p[:n, :n] = system.phi
     gu = np.zeros(6)
     gu[:n] = system.gam_u
-    # the three noises' input vectors, each scaled by its amplitude
+    # the three noises' input vectors (their amplitudes scale the inputs w below)
     g = np.zeros((3, 6))
     g[:, :n] = system.gam_n
     p00, p01, p02, p03, p04, p05 = p[0, 0], p[0, 1], p[0, 2], p[0, 3], p[0, 4], p[0, 5]
