@@ -432,6 +432,27 @@ def test_a_recording_is_the_paths_summed_at_their_amplitudes(derivative_n):
     assert np.abs(theta_v[0] - theta[0]).max() > 1e-3 * np.ptp(theta[0])  # other gains
 
 
+@pytest.mark.parametrize("derivative_n", [np.inf, 100.0], ids=["ideal-D", "filtered-D"])
+def test_a_recordings_rms_matches_the_frequency_domain_prediction(derivative_n):
+    """record_batch against the loop's exact closed-loop responses (not a simulation):
+    the sources are independent, so a recording's variance is sum_i a_i^2 times each unit
+    source's, integrated over its spectrum with the window's mean removal."""
+    cfg, copies, duration = CONFIGS[0], 40, 150.0
+    amplitudes = np.array([0.004, 3.0, 0.5])
+    theta, torque = record_batch(_systems([cfg], copies, derivative_n), np.tile(TAUS, (copies, 1)),
+                                 np.tile(amplitudes, (copies, 1)),
+                                 keys=[(7, i) for i in range(copies)], stream="masani2014_sim",
+                                 seed=5, dt=0.001, duration=duration, transient=20.0)  # fmt: skip
+    recorded = {"com": theta * cfg["h"], "cop": torque / (cfg["m"] * 9.81)}
+    for quantity, series in recorded.items():
+        simulated = series.var(axis=1).mean()
+        predicted = sum(
+            a**2 * _predicted_variance(cfg, source, quantity, TAUS[i], duration, derivative_n)
+            for i, (a, source) in enumerate(zip(amplitudes, SOURCES, strict=True))
+        )
+        assert np.sqrt(simulated / predicted) == pytest.approx(1.0, abs=0.05), quantity
+
+
 @pytest.mark.bad_input(
     "library",
     "`record_batch`'s `amplitudes` negative, NaN or not one row of three per system",
